@@ -1,0 +1,35 @@
+// commands.hpp — the subcommands of the sunsim CLI. Each lives in its own cmd_<name>.cpp and registers itself
+// on the top-level CLI11 app; its callback runs inside app.parse() and may throw the library's typed errors,
+// which main.cpp turns into one line on stderr and an exit code (see exit codes below).
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace sunsim {
+
+/// Exit codes (documented in --help and the README).
+enum Exit : int {
+  exit_ok = 0,
+  exit_failure = 1,     // anything unexpected
+  exit_usage = 2,       // bad command line
+  exit_config = 3,      // bad config or bad input values
+  exit_data = 4,        // bad or missing data file / malformed stdin
+  exit_numerical = 5,   // integrator failure, NaN
+  exit_io = 6,          // output cannot be written
+  exit_interrupted = 130,
+};
+
+/// Shared by all subcommands.
+struct Context {
+  std::string version;   // git description
+  std::string data_dir;  // default folder of the coefficient tables
+  bool quiet = false;
+  bool verbose = false;
+};
+
+void add_igrf_command(CLI::App& app, Context& ctx);
+void add_sun_command(CLI::App& app, Context& ctx);
+void add_propagate_command(CLI::App& app, Context& ctx);
+void add_run_command(CLI::App& app, Context& ctx);
+
+}  // namespace sunsim

@@ -1,0 +1,31 @@
+// config.hpp — the run configuration: one JSON file per run, every key checked, converted to SI in one place.
+//
+// The reference of every key (unit, default, range, meaning) is in the README, "Config reference".
+// Errors (ConfigError) name the key path, the value and what is allowed; unknown keys are refused with the
+// nearest known key suggested. `--set key.path=value` overrides go through the same checks.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "adcs/simulation.hpp"
+
+namespace adcs {
+
+struct RunConfig {
+  Scenario scenario;
+  std::string output_dir;    // folder of the outputs
+  std::string igrf_coeffs;   // path of the coefficient table
+  std::string resolved_json; // the config after defaults and overrides, pretty-printed (fed back as --config)
+};
+
+/// Loads a config: `text` is the JSON, `origin` its file name for messages; `overrides` are "key.path=value"
+/// (value parsed as JSON, else taken as a string); `data_dir` resolves "igrf.model".
+RunConfig parse_run_config(const std::string& text, const std::string& origin,
+                           const std::vector<std::string>& overrides, const std::string& data_dir);
+RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides,
+                          const std::string& data_dir);
+
+/// The summary as a JSON object (keys with units: t_acq_1deg_s, max_wheel_rpm, ...).
+std::string summary_to_json(const Summary& s, const Scenario& sc);
+
+}  // namespace adcs

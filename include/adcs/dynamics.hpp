@@ -1,0 +1,55 @@
+// dynamics.hpp — rigid spacecraft with three reaction wheels on its body axes (a gyrostat).
+//
+// References: [1] Markley & Crassidis (2014) Sec. 3.3.5 (Eq. 3.147-3.150: H = J w + h, dH/dt|_b = L - w x H);
+//   [2] Hughes, P. C. (1986) Spacecraft Attitude Dynamics, Ch. 3 (gyrostat).
+// State x (10): q_b_i (w, x, y, z) | w_b_bi [rad/s] | Omega_rw [rad/s], wheel speeds relative to the body.
+// J_b is the whole spacecraft's inertia, rotors included; J_rw the axial inertia of each rotor; wheel k spins
+// about body axis k. H_b = J_b w + h_rw_b with h_rw_b = J_rw Omega_rw (the wheels' momentum relative to the body).
+// tau_rw_b is the motor torque on the rotors; the body feels -tau_rw_b [1, Eq. 3.150]. Exact gyrostat:
+//   dq/dt                    = 1/2 q (x) (0, w)
+//   dH_b/dt                  = tau_mtq_b - w x H_b                       (Euler, in the body frame)
+//   J_rw (dOmega_k/dt + dw_k/dt) = tau_rw_k                             (each rotor's absolute axial spin)
+// which gives (J_b - J_rw I) dw/dt = tau_mtq_b - tau_rw_b - w x H_b and dOmega/dt = tau_rw/J_rw - dw/dt.
+// tau_mtq_b = m_mtq_b x (D_b_i(q) b_i): the field follows the attitude inside the step.
+// Speed limit: a wheel "clamped" at its limit keeps dOmega_k/dt = 0 exactly; its motor torque is then whatever
+// that takes, tau_rw_k = J_rw dw_k/dt, found by solving the coupled linear system with the clamp pattern.
+// Invariants without external torque and with the motors off: D_i_b H_b and the kinetic energy
+//   T = 1/2 w.J_b w + J_rw w.Omega + 1/2 J_rw |Omega|^2.
+#pragma once
+#include "adcs/actuators.hpp"
+#include "adcs/types.hpp"
+
+namespace adcs {
+
+inline constexpr int state_size = 10;
+
+struct BodyParams {
+  Mat3 J_b = Mat3::Identity();  // kg m^2, symmetric positive definite, rotors included
+  double J_rw = 0;              // kg m^2, wheel rotor axial inertia
+  BodyParams() = default;
+  BodyParams(const Mat3& J, double J_rw_);  // validates; caches the inverses of the 8 clamp patterns
+  /// Inverse of J_b - J_rw (I - P) with P = diag(clamped wheels): the system matrix for dw/dt.
+  const Mat3& M_inv(int clamp_mask) const { return M_inv_[clamp_mask & 7]; }
+
+ private:
+  Mat3 M_inv_[8];
+};
+
+/// Inputs held constant over one integration segment (zero-order hold).
+struct HeldInputs {
+  Vec3 tau_rw_b = Vec3::Zero();  // N m, motor torques on the rotors (entries of clamped wheels unused)
+  Vec3 m_mtq_b = Vec3::Zero();   // A m^2
+  Vec3 b_i = Vec3::Zero();       // T, field in inertial frame at the segment's start
+  int clamp_mask = 0;            // bit k set: wheel k held at its speed limit (dOmega_k/dt = 0)
+};
+
+/// The right-hand side. Assumes a finite state; q need not be exactly unit (it is normalised for D_b_i).
+void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, const double* x, double* xdot);
+/// The motor torques actually applied in state x (clamped wheels: J_rw dw_k/dt), N m.
+Vec3 applied_wheel_torque(const BodyParams& p, const HeldInputs& u, const double* x);
+
+/// Inertial angular momentum D_i_b H_b (N m s) and kinetic energy T (J) of a state.
+Vec3 inertial_momentum(const BodyParams& p, const double* x);
+double kinetic_energy(const BodyParams& p, const double* x);
+
+}  // namespace adcs

@@ -1,0 +1,47 @@
+// integrator.hpp — the seam between the simulation and the ODE solvers. SUNDIALS appears only in integrator.cpp.
+//
+// References: [1] Hindmarsh et al., SUNDIALS CVODE user guide v6 (Adams-Moulton with fixed-point iteration; BDF
+//   with Newton and a dense direct solver); [2] Reynolds et al., ARKODE user guide v5 (ERKStep);
+//   [3] the classical Runge-Kutta method (fixed step) for cross-checks.
+// Usage: reset(t0, x0) at every input jump (a restart), then advance(t1, x) integrates to exactly t1 (no
+// integration past t1: the held inputs end there).
+#pragma once
+#include <memory>
+#include <string>
+
+namespace adcs {
+
+/// dx/dt = f(t, x); `user` is passed through.
+using RhsFunction = void (*)(double t, const double* x, double* xdot, void* user);
+
+enum class IntegratorMethod { cvode_adams, cvode_bdf, arkode_erk, rk4 };
+IntegratorMethod integrator_method_from_string(const std::string& s);  // throws ConfigError
+std::string to_string(IntegratorMethod m);
+
+struct IntegratorSettings {
+  IntegratorMethod method = IntegratorMethod::cvode_adams;
+  double rtol = 1e-10;     // relative tolerance (CVODE / ARKODE)
+  double atol = 1e-12;     // absolute tolerance, same units as each state component
+  double rk4_step = 0.1;   // s, largest step of the fixed-step RK4
+  long max_steps = 100000; // internal steps allowed per advance() call
+  void validate() const;   // throws ConfigError
+};
+
+struct IntegratorStats {
+  long steps = 0;     // internal steps
+  long rhs_evals = 0; // right-hand-side evaluations
+  long restarts = 0;  // reset() calls
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  virtual void reset(double t0, const double* x0) = 0;
+  /// Integrates to t1 and writes x(t1). Throws NumericalError (with t and the solver's reason) on failure.
+  virtual void advance(double t1, double* x) = 0;
+  virtual IntegratorStats stats() const = 0;
+};
+
+std::unique_ptr<Integrator> make_integrator(const IntegratorSettings& s, int n, RhsFunction f, void* user);
+
+}  // namespace adcs

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian packages sunsim needs, once. Idempotent: when everything is
+# present it only runs dpkg-query and exits within a fraction of a second.
+# Usage: scripts/setup.sh            (as root, or with sudo available)
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libeigen3-dev        # Eigen 3.4
+  libsundials-dev      # SUNDIALS 6 (CVODE, ARKODE)
+  nlohmann-json3-dev   # JSON config
+  catch2               # Catch2 v2 (catch2/catch.hpp)
+  libcli11-dev         # command line
+  gnuplot-nox          # figures (pngcairo, pdfcairo)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "setup: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null 2>&1 || { echo "setup: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+  SUDO="sudo"
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done" >&2

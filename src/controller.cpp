@@ -1,0 +1,71 @@
+// controller.cpp — Sun-pointing law and unloading (see controller.hpp for the law and references).
+#include "adcs/controller.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "adcs/error.hpp"
+
+namespace adcs {
+
+void ControllerParams::validate() const {
+  auto bad = [](const char* n, double v, const char* allowed) {
+    std::ostringstream os;
+    os << n << " = " << v << " is not allowed: " << allowed;
+    throw ConfigError(os.str());
+  };
+  if (!(std::isfinite(kp) && kp > 0)) bad("controller.kp", kp, "must be finite and > 0");
+  if (!(std::isfinite(kd) && kd > 0)) bad("controller.kd", kd, "must be finite and > 0");
+  if (!(std::isfinite(w_max) && w_max > 0)) bad("controller.w_max", w_max, "must be finite and > 0");
+}
+
+double pointing_error(const Vec3& s_b) {
+  const Vec3 c = Vec3::UnitX().cross(s_b);
+  return std::atan2(c.norm(), s_b.x());
+}
+
+SunPointingController::SunPointingController(const ControllerParams& c, const WheelParams& w,
+                                             const MtqParams& m)
+    : c_(c), w_(w), m_(m) {
+  c_.validate();
+  w_.validate();
+  m_.validate();
+}
+
+Commands SunPointingController::step(const SensorReadings& y) const {
+  Commands out;
+  // Pointing error as a rotation vector: the axis x_hat x s_b turns +X toward the Sun.
+  const Vec3 c = Vec3::UnitX().cross(y.s_b);
+  const double sin_t = c.norm();
+  const double theta = std::atan2(sin_t, y.s_b.x());
+  out.point_err = theta;
+  Vec3 e = Vec3::Zero();
+  if (sin_t > 1e-12) {
+    e = c * (theta / sin_t);
+  } else if (y.s_b.x() < 0) {
+    e = Vec3::UnitZ() * theta;  // Sun exactly behind: any perpendicular axis turns +X toward it
+  }
+  // Rate command from a saturated proportional loop, then a rate loop: a PD near the target.
+  Vec3 w_ref = (c_.kp / c_.kd) * e;
+  const double n = w_ref.norm();
+  if (n > c_.w_max) w_ref *= c_.w_max / n;
+  out.u_b = c_.kd * (w_ref - y.w_b_bi);
+
+  // Unloading: the assignment's law on the measured wheel momentum and field.
+  if (c_.unloading) {
+    out.m_mtq_b = mtq_dipole(m_, w_.J_rw * y.Omega_rw, y.b_b);
+  } else {
+    out.m_mtq_b.setZero();
+  }
+  out.tau_mtq_b = mtq_torque(out.m_mtq_b, y.b_b);
+
+  // Wheel torque: the body feels tau_mtq - tau_rw = u.
+  Vec3 tau = -out.u_b;
+  if (c_.compensate_mtq) tau += out.tau_mtq_b;
+  const double peak = tau.cwiseAbs().maxCoeff();
+  if (peak > w_.tau_max) tau *= w_.tau_max / peak;  // one factor: the direction is kept
+  out.tau_rw_b = speed_limit_wheel_torque(w_, clip_wheel_torque(w_, tau), y.Omega_rw);
+  return out;
+}
+
+}  // namespace adcs

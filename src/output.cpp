@@ -1,0 +1,145 @@
+// output.cpp — atomic files and the streamed CSV writer (see output.hpp).
+#include "adcs/output.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+
+#include "adcs/error.hpp"
+#include "adcs/units.hpp"
+
+namespace adcs {
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
+  f_ = std::fopen(tmp_.c_str(), "wb");
+  if (!f_) throw IoError("cannot create \"" + tmp_ + "\": " + std::strerror(errno));
+}
+
+AtomicFile::~AtomicFile() { discard(); }
+
+void AtomicFile::write(const char* data, std::size_t n) {
+  if (!f_) throw IoError("\"" + path_ + "\" is already closed");
+  if (std::fwrite(data, 1, n, f_) != n) throw IoError("cannot write \"" + tmp_ + "\": " + std::strerror(errno));
+}
+
+void AtomicFile::commit() {
+  if (!f_) throw IoError("\"" + path_ + "\" is already closed");
+  const bool ok = std::fflush(f_) == 0;
+  const int e = errno;
+  std::fclose(f_);
+  f_ = nullptr;
+  if (!ok) {
+    std::remove(tmp_.c_str());
+    throw IoError("cannot write \"" + tmp_ + "\": " + std::strerror(e));
+  }
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    const int e2 = errno;
+    std::remove(tmp_.c_str());
+    throw IoError("cannot rename \"" + tmp_ + "\" to \"" + path_ + "\": " + std::strerror(e2));
+  }
+}
+
+void AtomicFile::discard() {
+  if (f_) {
+    std::fclose(f_);
+    f_ = nullptr;
+    std::remove(tmp_.c_str());
+  }
+}
+
+void write_file_atomic(const std::string& path, const std::string& text) {
+  AtomicFile f(path);
+  f.write(text);
+  f.commit();
+}
+
+void append_double(std::string& out, double x) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+}
+
+std::string format_double(double x) {
+  std::string s;
+  append_double(s, x);
+  return s;
+}
+
+namespace {
+const char* const kColumns =
+    "t_s,nu_deg,r_i_x_m,r_i_y_m,r_i_z_m,v_i_x_m_s,v_i_y_m_s,v_i_z_m_s,q_b_i_w,q_b_i_x,q_b_i_y,q_b_i_z,"
+    "w_b_bi_x_rad_s,w_b_bi_y_rad_s,w_b_bi_z_rad_s,s_b_x,s_b_y,s_b_z,point_err_deg,"
+    "tau_rw_x_Nm,tau_rw_y_Nm,tau_rw_z_Nm,Omega_rw_x_rpm,Omega_rw_y_rpm,Omega_rw_z_rpm,h_rw_norm_Nms,"
+    "b_b_x_nT,b_b_y_nT,b_b_z_nT,b_norm_nT,tau_mtq_x_Nm,tau_mtq_y_Nm,tau_mtq_z_Nm,"
+    "m_mtq_x_Am2,m_mtq_y_Am2,m_mtq_z_Am2,yaw_b_i_deg,pitch_b_i_deg,roll_b_i_deg,"
+    "yaw_b_e_deg,pitch_b_e_deg,roll_b_e_deg\n";
+}  // namespace
+
+CsvWriter::CsvWriter(const std::string& path, const Scenario& sc, const Vec3& s_i) : file_(path) {
+  std::string h;
+  h += "# sunsim run \"" + sc.name + "\"\n";
+  h += "# epoch_utc = " + format_utc(sc.epoch_utc) + " (t_s counts seconds from it; UT1 = UTC)\n";
+  h += "# frames: i = TEME (inertial), e = PEF (TEME turned about Z by GMST), b = body (+X toward the Sun)\n";
+  h += "# quaternion q_b_i: Hamilton, scalar first (w, x, y, z); D_b_i rotates inertial components into body\n";
+  h += "# Euler angles: ZYX (yaw about Z, then pitch about Y, then roll about X) of D_b_i and of D_b_e\n";
+  h += "# tau_rw: torque applied to the wheels (body feels the opposite); tau_mtq = m_mtq x b_b\n";
+  h += "# s_i = ";
+  append_double(h, s_i[0]);
+  h += ' ';
+  append_double(h, s_i[1]);
+  h += ' ';
+  append_double(h, s_i[2]);
+  h += '\n';
+  h += kColumns;
+  file_.write(h);
+  buf_.reserve(1 << 16);
+}
+
+void CsvWriter::on_sample(const Sample& s) {
+  using namespace units;
+  std::string& o = buf_;
+  auto put = [&o](double v) {
+    append_double(o, v);
+    o += ',';
+  };
+  auto put3 = [&put](const Vec3& v, double scale) {
+    put(v[0] * scale);
+    put(v[1] * scale);
+    put(v[2] * scale);
+  };
+  put(s.t);
+  put(rad_to_deg(s.orbit.nu));
+  put3(s.orbit.r_i, 1);
+  put3(s.orbit.v_i, 1);
+  for (int k = 0; k < 4; ++k) put(s.q_b_i[k]);
+  put3(s.w_b_bi, 1);
+  put3(s.s_b, 1);
+  put(rad_to_deg(s.point_err));
+  put3(s.tau_rw_b, 1);
+  put3(s.Omega_rw, 1.0 / rpm);
+  put(s.h_rw_norm);
+  put3(s.b_b, 1.0 / nT);
+  put(s.b_b.norm() / nT);
+  put3(s.tau_mtq_b, 1);
+  put3(s.m_mtq_b, 1);
+  put(rad_to_deg(s.euler_b_i.yaw));
+  put(rad_to_deg(s.euler_b_i.pitch));
+  put(rad_to_deg(s.euler_b_i.roll));
+  put(rad_to_deg(s.euler_b_e.yaw));
+  put(rad_to_deg(s.euler_b_e.pitch));
+  put(rad_to_deg(s.euler_b_e.roll));
+  o.back() = '\n';
+  ++rows_;
+  if (o.size() > (1 << 16) - 2048) {
+    file_.write(o);
+    o.clear();
+  }
+}
+
+void CsvWriter::commit() {
+  if (!buf_.empty()) file_.write(buf_);
+  buf_.clear();
+  file_.commit();
+}
+
+}  // namespace adcs

@@ -1,0 +1,16 @@
+// sensors.cpp — ideal sensors (see sensors.hpp).
+#include "adcs/sensors.hpp"
+
+namespace adcs {
+
+SensorReadings ideal_sensors(const Mat3& D_b_i, const Vec3& s_i, const Vec3& b_i, const Vec3& w_b_bi,
+                             const Vec3& Omega_rw) {
+  SensorReadings y;
+  y.s_b = (D_b_i * s_i).normalized();
+  y.b_b = D_b_i * b_i;
+  y.w_b_bi = w_b_bi;
+  y.Omega_rw = Omega_rw;
+  return y;
+}
+
+}  // namespace adcs

@@ -1,0 +1,249 @@
+// simulation.cpp — the run loop (see simulation.hpp and STYLE.md "One simulation step").
+#include "adcs/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "adcs/attitude.hpp"
+#include "adcs/dynamics.hpp"
+#include "adcs/error.hpp"
+#include "adcs/frames.hpp"
+#include "adcs/geodesy.hpp"
+#include "adcs/igrf.hpp"
+#include "adcs/sensors.hpp"
+#include "adcs/sun.hpp"
+#include "adcs/units.hpp"
+
+namespace adcs {
+namespace {
+
+struct Plant {
+  BodyParams body;
+  HeldInputs u;
+};
+
+void plant_rhs(double /*t*/, const double* x, double* xdot, void* user) {
+  const auto* p = static_cast<const Plant*>(user);
+  gyrostat_rhs(p->body, p->u, x, xdot);
+}
+
+std::string at(double t) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "t = " << t << " s";
+  return os.str();
+}
+
+/// Environment at one instant: orbit, Earth rotation, field (SI, inertial) [STYLE.md step 1].
+struct Environment {
+  OrbitState orbit;
+  Mat3 D_e_i;
+  Vec3 b_i;  // T
+};
+
+Environment environment_at(double t, const TwoBodyOrbit& orbit, const JulianDate& jd0, const IgrfModel& igrf) {
+  Environment env;
+  env.orbit = orbit.at(t);
+  const JulianDate jd = jd_add_seconds(jd0, t);
+  env.D_e_i = dcm_pef_from_teme(jd_to_gmst(jd));
+  const Vec3 r_e = env.D_e_i * env.orbit.r_i;
+  const Geodetic g = ecef_to_geodetic(r_e);
+  const Vec3 b_n_nT = igrf.field_ned_nT(decimal_year(jd), g);
+  const Mat3 D_n_e = dcm_ned_from_ecef(g.lat, g.lon);
+  env.b_i = env.D_e_i.transpose() * (D_n_e.transpose() * (b_n_nT * units::nT));
+  return env;
+}
+
+/// Wheels at their limit whose acceleration (with the other clamps in place) would push them further.
+int clamp_pattern(const Plant& plant, const WheelParams& wp, const double* x) {
+  Plant trial = plant;
+  trial.u.clamp_mask = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    double xdot[state_size];
+    gyrostat_rhs(trial.body, trial.u, x, xdot);
+    int mask = trial.u.clamp_mask;
+    for (int k = 0; k < 3; ++k) {
+      const double Om = x[7 + k];
+      if ((Om >= wp.Omega_max && xdot[7 + k] > 0) || (Om <= -wp.Omega_max && xdot[7 + k] < 0)) mask |= 1 << k;
+    }
+    if (mask == trial.u.clamp_mask) break;
+    trial.u.clamp_mask = mask;
+  }
+  return trial.u.clamp_mask;
+}
+
+void check_scenario(const Scenario& sc) {
+  auto bad = [](const std::string& what) { throw ConfigError(what); };
+  if (!(std::isfinite(sc.control_dt) && sc.control_dt > 0 && sc.control_dt <= 10))
+    bad("control period " + std::to_string(sc.control_dt) + " s is not allowed: must be in (0, 10] s");
+  if (!(std::isfinite(sc.duration) && sc.duration >= 0 && sc.duration <= 366 * 86400.0))
+    bad("duration " + std::to_string(sc.duration) + " s is not allowed: must be in [0, 366 days]");
+  const double ratio = sc.output_dt / sc.control_dt;
+  if (!(std::isfinite(ratio) && ratio >= 1 - 1e-9 && std::fabs(ratio - std::round(ratio)) < 1e-6))
+    bad("output interval " + std::to_string(sc.output_dt) +
+        " s is not allowed: must be a whole multiple (>= 1) of the control period " +
+        std::to_string(sc.control_dt) + " s");
+  const double steps = sc.duration / sc.control_dt;
+  if (std::fabs(steps - std::round(steps)) > 1e-6)
+    bad("duration " + std::to_string(sc.duration) + " s is not allowed: must be a whole multiple of the control period");
+}
+
+}  // namespace
+
+Vec3 sun_direction(const Scenario& sc) { return sun_vector(utc_to_jd(sc.epoch_utc)).s_i; }
+
+Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  check_scenario(sc);
+  sc.wheels.validate();
+  sc.mtq.validate();
+  const TwoBodyOrbit orbit(sc.orbit);
+  const JulianDate jd0 = utc_to_jd(sc.epoch_utc);
+  const Vec3 s_i = sun_direction(sc);
+  const SunPointingController ctrl(sc.controller, sc.wheels, sc.mtq);
+  Plant plant{BodyParams(sc.J_b, sc.wheels.J_rw), HeldInputs{}};
+  const WheelParams& wp = sc.wheels;
+
+  double x[state_size];
+  {
+    const Vec4 q0 = quat_to_wxyz(quat_from_euler_zyx(sc.attitude0));
+    for (int k = 0; k < 4; ++k) x[k] = q0[k];
+    for (int k = 0; k < 3; ++k) {
+      x[4 + k] = sc.w0_b_bi[k];
+      x[7 + k] = sc.Omega0_rw[k];
+      if (std::fabs(x[7 + k]) > wp.Omega_max)
+        throw ConfigError("initial wheel speed " + std::to_string(x[7 + k]) + " rad/s exceeds the speed limit");
+    }
+  }
+  auto integ = make_integrator(sc.integrator, state_size, plant_rhs, &plant);
+
+  const long n_steps = std::lround(sc.duration / sc.control_dt);
+  const long out_every = std::lround(sc.output_dt / sc.control_dt);
+  const long progress_every = std::max(1L, n_steps / 200);
+  Summary sum;
+  for (int k = 0; k < 3; ++k) sum.sun_i[k] = s_i[k];
+  const double deg1 = units::deg_to_rad(1.0), deg01 = units::deg_to_rad(0.1), deg001 = units::deg_to_rad(0.01);
+  double start_below_1 = 0, start_below_01 = 0;  // start of the current run of samples below the bound (-1: above)
+  double max_after = -1;
+
+  for (long k = 0;; ++k) {
+    const double t = static_cast<double>(k) * sc.control_dt;
+    if (opt.stop && *opt.stop) throw Interrupted("interrupted at " + at(t));
+
+    // 1. environment
+    const Environment env = environment_at(t, orbit, jd0, igrf);
+    // 2. sensors (ideal), from the normalised quaternion
+    Vec4 qv(x[0], x[1], x[2], x[3]);
+    const double qn = qv.norm();
+    sum.max_quat_norm_error = std::max(sum.max_quat_norm_error, std::fabs(qn - 1));
+    if (!(std::fabs(qn - 1) < 1e-6))
+      throw NumericalError("quaternion norm drifted to " + std::to_string(qn) + " at " + at(t));
+    qv /= qn;
+    for (int j = 0; j < 4; ++j) x[j] = qv[j];
+    const Quat q = quat_from_wxyz(qv);
+    const Mat3 D_b_i = dcm_from_quat(q);
+    const Vec3 w(x[4], x[5], x[6]);
+    const Vec3 Omega(x[7], x[8], x[9]);
+    const SensorReadings y = ideal_sensors(D_b_i, s_i, env.b_i, w, Omega);
+    // 3. flight software, held to the next sample
+    const Commands cmd = ctrl.step(y);
+    plant.u.tau_rw_b = cmd.tau_rw_b;
+    plant.u.m_mtq_b = cmd.m_mtq_b;
+    plant.u.b_i = env.b_i;
+    plant.u.clamp_mask = clamp_pattern(plant, wp, x);
+
+    // metrics, from every control sample
+    const double err = pointing_error(y.s_b);
+    if (err >= deg1) start_below_1 = -1; else if (start_below_1 < 0) start_below_1 = t;
+    if (err >= deg01) start_below_01 = -1; else if (start_below_01 < 0) start_below_01 = t;
+    if (sum.t_first_0p01deg < 0 && err < deg001) sum.t_first_0p01deg = t;
+    if (sum.t_first_0p01deg >= 0) max_after = std::max(max_after, err);
+    const Vec3 tau_applied = applied_wheel_torque(plant.body, plant.u, x);
+    sum.max_wheel_speed = std::max(sum.max_wheel_speed, Omega.cwiseAbs().maxCoeff());
+    sum.max_wheel_torque = std::max(sum.max_wheel_torque, tau_applied.cwiseAbs().maxCoeff());
+    sum.max_dipole = std::max(sum.max_dipole, cmd.m_mtq_b.cwiseAbs().maxCoeff());
+    if (std::fabs(t - 6 * 3600.0) < 0.5 * sc.control_dt) sum.wheel_speed_norm_6h = Omega.norm();
+    if (std::fabs(t - 12 * 3600.0) < 0.5 * sc.control_dt) sum.wheel_speed_norm_12h = Omega.norm();
+
+    if (k % out_every == 0 || k == n_steps) {
+      Sample s;
+      s.t = t;
+      s.orbit = env.orbit;
+      s.q_b_i = qv;
+      s.w_b_bi = w;
+      s.s_b = y.s_b;
+      s.point_err = err;
+      s.tau_rw_b = tau_applied;
+      s.Omega_rw = Omega;
+      s.h_rw_norm = wp.J_rw * Omega.norm();
+      s.b_b = y.b_b;
+      s.tau_mtq_b = mtq_torque(cmd.m_mtq_b, y.b_b);
+      s.m_mtq_b = cmd.m_mtq_b;
+      s.euler_b_i = euler_zyx_from_dcm(D_b_i);
+      s.euler_b_e = euler_zyx_from_dcm(D_b_i * env.D_e_i.transpose());
+      sink.on_sample(s);
+    }
+    if (opt.progress && k % progress_every == 0)
+      opt.progress(n_steps ? static_cast<double>(k) / n_steps : 1.0, t, opt.progress_user);
+    if (k == n_steps) {
+      sum.final_point_err = err;
+      sum.wheel_speed_norm_end = Omega.norm();
+      sum.h_rw_norm_end = wp.J_rw * Omega.norm();
+      break;
+    }
+
+    // 4. integrate to the next sample, stopping exactly where a wheel reaches its speed limit
+    const double t1 = static_cast<double>(k + 1) * sc.control_dt;
+    double tc = t;
+    integ->reset(tc, x);
+    if (plant.u.clamp_mask) sum.wheel_saturated_time += sc.control_dt;
+    for (int guard = 0;; ++guard) {
+      double xdot[state_size];
+      gyrostat_rhs(plant.body, plant.u, x, xdot);
+      const WheelLimitHit hit = time_to_speed_limit(wp, Vec3(x[7], x[8], x[9]), Vec3(xdot[7], xdot[8], xdot[9]));
+      if (hit.axis < 0 || tc + hit.dt >= t1 || guard > 8) {
+        integ->advance(t1, x);
+        break;
+      }
+      // Close the gap: re-predict from the new state (the acceleration is nearly constant, so 1-3 passes).
+      for (int pass = 0; pass < 4; ++pass) {
+        const double target = xdot[7 + hit.axis] > 0 ? wp.Omega_max : -wp.Omega_max;
+        const double gap = target - x[7 + hit.axis];
+        if (std::fabs(gap) <= 1e-13 * wp.Omega_max) break;
+        gyrostat_rhs(plant.body, plant.u, x, xdot);
+        const double dt = gap / xdot[7 + hit.axis];
+        if (!(dt > 0) || tc + dt >= t1) break;
+        tc += dt;
+        integ->advance(tc, x);
+      }
+      x[7 + hit.axis] = xdot[7 + hit.axis] > 0 ? wp.Omega_max : -wp.Omega_max;
+      plant.u.clamp_mask = clamp_pattern(plant, wp, x);
+      integ->reset(tc, x);
+    }
+    for (int j = 0; j < state_size; ++j)
+      if (!std::isfinite(x[j])) throw NumericalError("state is not finite (NaN or Inf) at " + at(t1));
+    for (int j = 0; j < 3; ++j) {
+      // A clamped wheel is held exactly; any residue of the prediction is rounding-sized. Project it back.
+      const double over = std::fabs(x[7 + j]) - wp.Omega_max;
+      if (over > 0) {
+        sum.max_speed_overshoot = std::max(sum.max_speed_overshoot, over);
+        x[7 + j] = std::copysign(wp.Omega_max, x[7 + j]);
+      }
+    }
+  }
+
+  sum.t_acq_1deg = start_below_1;
+  sum.t_acq_0p1deg = start_below_01;
+  sum.max_point_err_after_acq = max_after;
+  sum.control_steps = n_steps;
+  const IntegratorStats st = integ->stats();
+  sum.steps = st.steps;
+  sum.rhs_evals = st.rhs_evals;
+  sum.restarts = st.restarts;
+  sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return sum;
+}
+
+}  // namespace adcs

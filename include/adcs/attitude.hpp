@@ -30,9 +30,11 @@ Mat3 dcm_from_quat(const Quat& q_b_i);
 /// q_b_i from D_b_i (Shepperd's method [1, Sec. 2.9.3]), w >= 0.
 Quat quat_from_dcm(const Mat3& D_b_i);
 Mat3 dcm_from_euler_zyx(const EulerZYX& e);
-/// Extraction; at the singularity (|pitch| = 90 deg, gimbal lock) roll is set to 0 and yaw takes the whole
-/// rotation about Z, with no NaN for any orthonormal input (entries clamped to [-1, 1]).
+/// Extraction; at the singularity (|pitch| = 90 deg, gimbal lock: |cos pitch| < 1e-12) roll is set to 0 and yaw
+/// takes the whole rotation about Z. atan2 forms only (no asin), so no NaN for any input, even with entries a few
+/// ulps outside [-1, 1]; yaw is computed from the chosen roll, so the DCM is reproduced near gimbal lock too.
 EulerZYX euler_zyx_from_dcm(const Mat3& D_b_i);
+/// q_b_i = qz(yaw) (x) qy(pitch) (x) qx(roll) (Hamilton); not sign-normalised (w may be negative).
 Quat quat_from_euler_zyx(const EulerZYX& e);
 EulerZYX euler_zyx_from_quat(const Quat& q_b_i);
 

@@ -34,6 +34,7 @@ struct OrbitState {
 };
 
 /// Solves M = E - e sin E by Newton with a safe start (converges for 0 <= e < 1, any M). Returns E in [0, 2 pi).
+/// Throws ConfigError if e is outside [0, 1) or M is not finite. The conversions below return [0, 2 pi).
 double solve_kepler(double M, double e);
 double true_from_eccentric(double E, double e);
 double eccentric_from_true(double nu, double e);
@@ -49,7 +50,7 @@ class TwoBodyOrbit {
  public:
   /// Validates the elements (throws ConfigError naming the element and the allowed range).
   explicit TwoBodyOrbit(const KeplerElements& el);
-  OrbitState at(double t) const;  // t in s since the epoch
+  OrbitState at(double t) const;  // t in s since the epoch (finite, else ConfigError)
   double mean_motion() const { return n_; }  // rad/s
   double period() const;                     // s
   const KeplerElements& elements() const { return el_; }

@@ -1,0 +1,186 @@
+// orbit.cpp — two-body propagation: Kepler's equation, anomalies, perifocal -> TEME.
+//
+// References:
+//   [1] Vallado (2013), Alg. 2 (KepEqtnE, p. 65), Eq. 2-9..2-14 (anomalies), Alg. 9 (RV2COE), Alg. 10 (COE2RV,
+//       p. 118), Ex. 2-1 and Ex. 2-4 (tests).
+//   [2] The assignment: M(t) = M0 + n t, n = sqrt(mu / a^3), Kepler by Newton, tan(nu/2) = sqrt((1+e)/(1-e))
+//       tan(E/2) with nu/2 and E/2 in the same quadrant; its worked example is SatelliteToolbox.jl's two-body.
+//   [3] Danby, J. M. A. (1988). Fundamentals of Celestial Mechanics, 2nd ed. Willmann-Bell, Ch. 6: the
+//       starting value E0 = M + 0.85 e sign(sin M) for Newton's method on Kepler's equation.
+// Method (solve_kepler): f(E) = E - e sin E - M is increasing (f' = 1 - e cos E >= 1 - e > 0) and its root lies in
+//   [M - e, M + e] (|E - M| = e |sin E| <= e). Newton from Danby's start [3], kept inside that bracket: a step
+//   that would leave the bracket is replaced by bisection, and the bracket shrinks at every step. This converges
+//   for every 0 <= e < 1 and every M (including e -> 1, M -> 0, where f' -> 1 - e is small); it stops when a
+//   step falls to 1e-15 rad (the ulp of 2 pi is 8.9e-16), leaving |E - e sin E - M| at the rounding level.
+#include "adcs/orbit.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "adcs/attitude.hpp"
+#include "adcs/error.hpp"
+#include "adcs/units.hpp"
+
+namespace adcs {
+namespace {
+
+constexpr double two_pi = units::two_pi;
+constexpr double earth_equatorial_radius = 6378137.0;  // m, WGS84 a (NIMA TR8350.2): the perigee floor
+
+// x reduced to [0, 2 pi).
+double wrap_two_pi(double x) {
+  double r = std::fmod(x, two_pi);
+  if (r < 0.0) r += two_pi;
+  if (r >= two_pi) r = 0.0;  // -tiny + 2 pi rounded to 2 pi
+  return r;
+}
+
+std::string num(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+void check_eccentricity(double e, const char* where) {
+  if (!(e >= 0.0 && e < 1.0)) {
+    throw ConfigError(std::string(where) + ": eccentricity e = " + num(e) +
+                      " is outside [0, 1) (elliptic orbits only)");
+  }
+}
+
+}  // namespace
+
+double solve_kepler(double M_in, double e) {
+  check_eccentricity(e, "solve_kepler");
+  if (!std::isfinite(M_in)) throw ConfigError("solve_kepler: mean anomaly M = " + num(M_in) + " rad is not finite");
+  const double M = wrap_two_pi(M_in);
+  if (e == 0.0) return M;
+
+  double lo = M - e, hi = M + e;                                 // the root's bracket
+  double E = M + 0.85 * e * (std::sin(M) >= 0.0 ? 1.0 : -1.0);  // Danby's start [3]
+  if (!(E > lo && E < hi)) E = 0.5 * (lo + hi);
+  constexpr int max_iterations = 100;
+  for (int k = 0; k < max_iterations; ++k) {
+    const double f = E - e * std::sin(E) - M;
+    if (f == 0.0) break;
+    if (f > 0.0) {
+      hi = E;
+    } else {
+      lo = E;
+    }
+    double E_next = E - f / (1.0 - e * std::cos(E));  // Newton [1, Alg. 2]
+    if (!(E_next > lo && E_next < hi)) E_next = 0.5 * (lo + hi);
+    const double step = E_next - E;
+    E = E_next;
+    if (std::abs(step) <= 1e-15 || hi - lo <= 1e-15) break;
+  }
+  return wrap_two_pi(E);
+}
+
+double true_from_eccentric(double E, double e) {
+  // [2]: nu/2 and E/2 share the quadrant, so atan2 of the half-angle form gives the right one.
+  return wrap_two_pi(2.0 * std::atan2(std::sqrt(1.0 + e) * std::sin(0.5 * E), std::sqrt(1.0 - e) * std::cos(0.5 * E)));
+}
+
+double eccentric_from_true(double nu, double e) {
+  return wrap_two_pi(2.0 * std::atan2(std::sqrt(1.0 - e) * std::sin(0.5 * nu), std::sqrt(1.0 + e) * std::cos(0.5 * nu)));
+}
+
+double mean_from_eccentric(double E, double e) { return wrap_two_pi(E - e * std::sin(E)); }  // Kepler's equation
+
+TwoBodyOrbit::TwoBodyOrbit(const KeplerElements& el) : el_(el) {
+  if (!(std::isfinite(el.a) && el.a > 0.0)) {
+    throw ConfigError("orbit: semi-major axis a = " + num(el.a) + " m must be finite and > 0");
+  }
+  check_eccentricity(el.e, "orbit");
+  const struct {
+    const char* name;
+    double value;
+  } angles[] = {{"inclination i", el.i},
+                {"RAAN", el.raan},
+                {"argument of perigee", el.argp},
+                {el.kind == AnomalyKind::mean ? "initial mean anomaly" : "initial true anomaly", el.anomaly}};
+  for (const auto& angle : angles) {
+    if (!std::isfinite(angle.value)) {
+      throw ConfigError(std::string("orbit: ") + angle.name + " = " + num(angle.value) + " rad must be finite");
+    }
+  }
+  const double r_perigee = el.a * (1.0 - el.e);
+  if (!(r_perigee > earth_equatorial_radius)) {
+    throw ConfigError("orbit: perigee radius a (1 - e) = " + num(r_perigee) + " m (a = " + num(el.a) +
+                      " m, e = " + num(el.e) + ") must be above the Earth's equatorial radius 6378137 m");
+  }
+  n_ = std::sqrt(earth::mu / (el.a * el.a * el.a));  // [2]
+  M0_ = el.kind == AnomalyKind::mean ? wrap_two_pi(el.anomaly)
+                                     : mean_from_eccentric(eccentric_from_true(el.anomaly, el.e), el.e);
+  // Perifocal -> TEME: ROT3(-RAAN) ROT1(-i) ROT3(-argp) [1, Alg. 10].
+  D_i_pqw_ = rot3(-el.raan) * rot1(-el.i) * rot3(-el.argp);
+}
+
+double TwoBodyOrbit::period() const { return two_pi / n_; }  // = 2 pi sqrt(a^3 / mu)
+
+OrbitState TwoBodyOrbit::at(double t) const {
+  if (!std::isfinite(t)) throw ConfigError("orbit: time t = " + num(t) + " s since the epoch must be finite");
+  OrbitState s;
+  s.M = wrap_two_pi(M0_ + n_ * t);  // [2]
+  s.E = solve_kepler(s.M, el_.e);
+  s.nu = true_from_eccentric(s.E, el_.e);
+  // COE2RV [1, Alg. 10]: perifocal position and velocity from the semi-latus rectum p = a (1 - e^2).
+  const double e = el_.e;
+  const double p = el_.a * (1.0 - e * e);
+  const double cn = std::cos(s.nu), sn = std::sin(s.nu);
+  const double r = p / (1.0 + e * cn);
+  const double k = std::sqrt(earth::mu / p);
+  s.r_i = D_i_pqw_ * Vec3(r * cn, r * sn, 0.0);
+  s.v_i = D_i_pqw_ * Vec3(-k * sn, k * (e + cn), 0.0);
+  return s;
+}
+
+KeplerElements kepler_from_rv(const Vec3& r_i, const Vec3& v_i, double mu) {
+  if (!r_i.allFinite() || !v_i.allFinite() || !(std::isfinite(mu) && mu > 0.0)) {
+    throw ConfigError("kepler_from_rv: r, v and mu must be finite (and mu > 0)");
+  }
+  const Vec3 h = r_i.cross(v_i);
+  const double h_norm = h.norm();
+  const double r = r_i.norm();
+  if (!(h_norm > 0.0) || !(r > 0.0)) {
+    throw ConfigError("kepler_from_rv: r x v = 0 (rectilinear or null state); no orbital plane");
+  }
+  const double v2 = v_i.squaredNorm();
+  const double energy = 0.5 * v2 - mu / r;  // specific mechanical energy [1, Alg. 9]
+  if (!(energy < 0.0)) {
+    throw ConfigError("kepler_from_rv: specific energy " + num(energy) + " m^2/s^2 >= 0: not an elliptic orbit");
+  }
+  const Vec3 w = h / h_norm;                                            // orbit normal
+  const Vec3 e_vec = ((v2 - mu / r) * r_i - r_i.dot(v_i) * v_i) / mu;  // eccentricity vector
+  const Vec3 n_vec(-h.y(), h.x(), 0.0);                                // K x h: towards the ascending node
+
+  KeplerElements el;
+  el.kind = AnomalyKind::true_anomaly;
+  el.a = -mu / (2.0 * energy);
+  el.e = e_vec.norm();
+  el.i = std::atan2(std::hypot(h.x(), h.y()), h.z());
+  constexpr double tiny = 1e-11;
+  const bool circular = el.e < tiny;
+  const bool equatorial = el.i < tiny || el.i > units::pi - tiny;
+  // Angles as atan2(sin, cos) with the sine taken along the orbit normal: quadrant-safe, no acos.
+  const auto angle = [&w](const Vec3& from, const Vec3& to) {
+    return wrap_two_pi(std::atan2(from.cross(to).dot(w), from.dot(to)));
+  };
+  const Vec3 x_axis = Vec3::UnitX();
+  el.raan = equatorial ? 0.0 : wrap_two_pi(std::atan2(n_vec.y(), n_vec.x()));
+  const Vec3 node = equatorial ? x_axis : n_vec;  // the reference direction in the plane
+  if (circular) {
+    el.argp = 0.0;
+    el.anomaly = angle(node, r_i);  // argument of latitude (or true longitude if equatorial too)
+  } else {
+    el.argp = angle(node, e_vec);
+    el.anomaly = angle(e_vec, r_i);
+  }
+  // Retrograde equatorial (i = pi): the angles are measured about w = -Z, which is what COE2RV's ROT1(-pi)
+  // expects, so kepler_from_rv and TwoBodyOrbit stay inverse to each other there too.
+  return el;
+}
+
+}  // namespace adcs

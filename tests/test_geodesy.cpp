@@ -1,0 +1,112 @@
+// test_geodesy.cpp — WGS84 ECEF <-> geodetic.  Tag: [geodesy]
+//
+// Summary:
+//   1. Vallado Ex. 3-3: r_ECEF = [6524.834, 6862.875, 6448.296] km -> phi_gd = 34.352496 deg,
+//      lambda = 46.4464 deg, h_ellp = 5085.22 km.
+//   2. Closed-form points: the equator at lon 0 and 90 deg, both poles at several heights.
+//   3. geodetic -> ECEF -> geodetic round trips over heights -100 km .. 100 000 km, latitudes including +-90 deg
+//      exactly and 1e-9 deg from the poles, longitudes in all four quadrants and +-180 deg: latitude and height
+//      recovered to < 1e-11 rad and < 1e-6 m (the header's bounds), longitude to < 1e-11 rad off the poles.
+//   4. ECEF -> geodetic -> ECEF round trips for 20 000 directions and radii from 6279 km (99 km below the equator) to 106 378 km:
+//      the point is recovered to < 1e-6 m.
+// Sources:
+//   [V] Vallado (2013), Ex. 3-3 (ECEF to geodetic latitude, longitude, height), with his Earth constants
+//       R = 6378.1363 km, e = 0.081819221456 (not exactly WGS84's 6378.137 km, 0.0818191908426).
+//   [W] NIMA TR8350.2, Table 3.1: a = 6378137 m, 1/f = 298.257223563 (b = a (1 - f) = 6356752.314245 m).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "adcs/geodesy.hpp"
+#include "adcs/units.hpp"
+
+using namespace adcs;
+
+namespace {
+const double deg = units::deg;
+double angle_diff(double a, double b) { return std::remainder(a - b, units::two_pi); }
+}  // namespace
+
+TEST_CASE("Vallado Ex. 3-3: ECEF to geodetic", "[geodesy]") {
+  const Geodetic g = ecef_to_geodetic(Vec3(6524.834e3, 6862.875e3, 6448.296e3));
+  // Tolerances: latitude 1e-6 deg: the book's 34.352496 is 7.9e-7 deg above the converged latitude even with
+  // its own constants (34.3524952 deg: its iteration stops early), and WGS84 instead of those constants moves it
+  // 6e-8 deg more (measured: 8.5e-7 deg); longitude 5e-5 deg (4 printed decimals); height 10 m = the 2 printed
+  // decimals of km (+-5 m) plus the 0.7 m by which the book's R = 6378.1363 km is below WGS84's a (measured 1.3 m).
+  CHECK(std::abs(g.lat / deg - 34.352496) <= 1e-6);
+  CHECK(std::abs(g.lon / deg - 46.4464) <= 5e-5);
+  CHECK(std::abs(g.h - 5085.22e3) <= 10.0);
+}
+
+TEST_CASE("geodetic: closed-form points on the axes", "[geodesy]") {
+  // Tolerances: 1e-9 m on positions of ~6.4e6 m (a few ulps of 9.3e-10 m); 1e-15 rad on angles.
+  CHECK((geodetic_to_ecef(Geodetic{0, 0, 0}) - Vec3(wgs84::a, 0, 0)).norm() <= 1e-9);
+  CHECK((geodetic_to_ecef(Geodetic{0, 90 * deg, 1000}) - Vec3(0, wgs84::a + 1000, 0)).norm() <= 1e-9);
+  CHECK((geodetic_to_ecef(Geodetic{90 * deg, 0, 0}) - Vec3(0, 0, wgs84::b)).norm() <= 1e-9);
+  CHECK(std::abs(wgs84::b - 6356752.314245) <= 1e-6);  // [W], b printed to the micrometre
+  for (const double h : {-100e3, 0.0, 700e3, 1e8}) {
+    const Geodetic n = ecef_to_geodetic(Vec3(0, 0, wgs84::b + h));
+    CHECK(n.lat == 90 * deg);
+    CHECK(n.lon == 0.0);
+    CHECK(std::abs(n.h - h) <= 1e-8);  // 1e-8 m: ulp of 1e8 m is 1.5e-8 m; subtraction of b is exact here
+    const Geodetic s = ecef_to_geodetic(Vec3(0, 0, -wgs84::b - h));
+    CHECK(s.lat == -90 * deg);
+    CHECK(std::abs(s.h - h) <= 1e-8);
+    const Geodetic e = ecef_to_geodetic(Vec3(wgs84::a + h, 0, 0));
+    CHECK(e.lat == 0.0);
+    CHECK(std::abs(e.h - h) <= 1e-8);
+  }
+  CHECK(std::abs(ecef_to_geodetic(Vec3(-wgs84::a, 0, 0)).lon - units::pi) == 0.0);  // (-pi, pi]: +pi
+  CHECK(ecef_to_geodetic(Vec3(-wgs84::a, -0.0, 0)).lon == units::pi);
+}
+
+TEST_CASE("geodetic -> ECEF -> geodetic round trips, -100 km to 100 000 km, poles included", "[geodesy]") {
+  // Tolerances: the header's convergence bounds, 1e-6 m in height and 1e-11 rad in latitude (and longitude off
+  // the poles, where it is undefined); position re-computed to 1e-6 m everywhere.
+  double max_lat = 0, max_lon = 0, max_h = 0, max_r = 0;
+  int n = 0;
+  const double heights[] = {-100e3, -10e3, -1.0, 0.0, 1e-3, 400e3, 700e3, 2e6, 20200e3, 35786e3, 1e8};
+  const double lats[] = {-90, -90 + 1e-9, -89.9, -60, -45, -1e-9, 0, 1e-9, 30, 34.352496, 60, 89.9, 90 - 1e-9, 90};
+  const double lons[] = {-180, -179.999, -135, -90, -45, -1e-9, 0, 1e-9, 45, 90, 135, 179.999, 180};
+  for (const double h : heights) {
+    for (const double lat_deg : lats) {
+      for (const double lon_deg : lons) {
+        const Geodetic in{lat_deg * deg, lon_deg * deg, h};
+        const Vec3 r = geodetic_to_ecef(in);
+        const Geodetic out = ecef_to_geodetic(r);
+        REQUIRE(std::isfinite(out.lat));
+        REQUIRE(std::isfinite(out.lon));
+        REQUIRE(std::isfinite(out.h));
+        REQUIRE(out.lon > -units::pi);
+        REQUIRE(out.lon <= units::pi);
+        max_lat = std::max(max_lat, std::abs(out.lat - in.lat));
+        max_h = std::max(max_h, std::abs(out.h - in.h));
+        if (std::abs(lat_deg) != 90) max_lon = std::max(max_lon, std::abs(angle_diff(out.lon, in.lon)));
+        max_r = std::max(max_r, (geodetic_to_ecef(out) - r).norm());
+        ++n;
+      }
+    }
+  }
+  CHECK(n == 11 * 14 * 13);
+  CHECK(max_lat <= 1e-11);
+  CHECK(max_lon <= 1e-11);
+  CHECK(max_h <= 1e-6);
+  CHECK(max_r <= 1e-6);
+}
+
+TEST_CASE("ECEF -> geodetic -> ECEF round trips over directions and radii", "[geodesy]") {
+  // Tolerance 1e-6 m (the header's bound).
+  double max_r = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Fibonacci-sphere directions, radii spread geometrically from 6279 km to 106 378 km.
+    const double z = 1.0 - 2.0 * (k + 0.5) / 20000.0;
+    const double phi = k * 2.39996322972865332;
+    const double s = std::sqrt(1.0 - z * z);
+    const double radius = 6279e3 * std::pow(106378e3 / 6279e3, (k % 97) / 96.0);
+    const Vec3 r = radius * Vec3(s * std::cos(phi), s * std::sin(phi), z);
+    const Geodetic g = ecef_to_geodetic(r);
+    REQUIRE(g.h >= -100.1e3);
+    max_r = std::max(max_r, (geodetic_to_ecef(g) - r).norm());
+  }
+  CHECK(max_r <= 1e-6);
+}

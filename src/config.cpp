@@ -365,7 +365,7 @@ RunConfig parse_run_config(const std::string& text, const std::string& origin,
       ObjectReader o = top.object("integrator", true);
       IntegratorSettings& is = sc.integrator;
       is.method = integrator_method_from_string(
-          o.string("method", std::string("cvode_adams"), {"cvode_adams", "cvode_bdf", "arkode_erk", "rk4"}));
+          o.string("method", std::string("arkode_erk"), {"cvode_adams", "cvode_bdf", "arkode_erk", "rk4"}));
       is.rtol = o.number("rtol", 1e-15, 1e-2, "in [1e-15, 1e-2]", 1e-10);
       is.atol = o.number("atol", 0, 1, "in (0, 1]", 1e-12, true);
       is.rk4_step = o.number("rk4_step_s", 0, 10, "seconds in (0, 10]", 0.1, true);

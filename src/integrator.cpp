@@ -84,6 +84,7 @@ class CvodeIntegrator final : public Integrator {
     mem_ = CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_);
     if (!mem_ || !y_) throw NumericalError("CVODE: cannot allocate the solver");
     check(CVodeInit(mem_, sundials_rhs, 0.0, y_), "CVodeInit");
+    check(CVodeSetErrFile(mem_, nullptr), "CVodeSetErrFile");  // failures reach the caller as NumericalError
     check(CVodeSetUserData(mem_, &cb_), "CVodeSetUserData");
     check(CVodeSStolerances(mem_, s.rtol, s.atol), "CVodeSStolerances");
     check(CVodeSetMaxNumSteps(mem_, s.max_steps), "CVodeSetMaxNumSteps");
@@ -161,9 +162,10 @@ class ErkIntegrator final : public Integrator {
     mem_ = ERKStepCreate(sundials_rhs, 0.0, y_, ctx_);
     if (!mem_) throw NumericalError("ARKODE: cannot allocate ERKStep");
     check(ERKStepSetUserData(mem_, &cb_), "ERKStepSetUserData");
+    check(ERKStepSetErrFile(mem_, nullptr), "ERKStepSetErrFile");
     check(ERKStepSStolerances(mem_, s.rtol, s.atol), "ERKStepSStolerances");
     check(ERKStepSetMaxNumSteps(mem_, s.max_steps), "ERKStepSetMaxNumSteps");
-    check(ERKStepSetTableNum(mem_, ARKODE_VERNER_8_5_6), "ERKStepSetTableNum");
+    check(ERKStepSetTableNum(mem_, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
   }
   ~ErkIntegrator() override {
     ERKStepFree(&mem_);
@@ -177,11 +179,16 @@ class ErkIntegrator final : public Integrator {
     std::copy(x0, x0 + n_, N_VGetArrayPointer(y_));
     check(ERKStepReInit(mem_, sundials_rhs, t0, y_), "ERKStepReInit");
     t_ = t0;
+    fresh_ = true;
     ++restarts_;
   }
   void advance(double t1, double* x) override {
     if (t1 > t_) {
       check(ERKStepSetStopTime(mem_, t1), "ERKStepSetStopTime");
+      // Restart strategy: try the whole segment (a control period) as the first step; the error test cuts it
+      // when needed. Without this hint ERKStep's own first-step estimate costs ~3x more steps (README).
+      if (fresh_) check(ERKStepSetInitStep(mem_, t1 - t_), "ERKStepSetInitStep");
+      fresh_ = false;
       double tret = t_;
       const int flag = ERKStepEvolve(mem_, t1, y_, &tret, ARK_NORMAL);
       if (flag < 0)
@@ -206,6 +213,7 @@ class ErkIntegrator final : public Integrator {
   N_Vector y_ = nullptr;
   void* mem_ = nullptr;
   double t_ = 0;
+  bool fresh_ = true;
   long restarts_ = 0;
   long steps_before_ = 0;
 };

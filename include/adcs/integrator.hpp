@@ -3,6 +3,8 @@
 // References: [1] Hindmarsh et al., SUNDIALS CVODE user guide v6 (Adams-Moulton with fixed-point iteration; BDF
 //   with Newton and a dense direct solver); [2] Reynolds et al., ARKODE user guide v5 (ERKStep);
 //   [3] the classical Runge-Kutta method (fixed step) for cross-checks.
+// Methods: cvode_adams (Adams-Moulton, fixed-point), cvode_bdf (BDF, Newton + dense LU), arkode_erk (ERKStep,
+//   Dormand-Prince 5(4), first step of each restart = the whole segment), rk4 (fixed step <= rk4_step).
 // Usage: reset(t0, x0) at every input jump (a restart), then advance(t1, x) integrates to exactly t1 (no
 // integration past t1: the held inputs end there).
 #pragma once
@@ -19,7 +21,7 @@ IntegratorMethod integrator_method_from_string(const std::string& s);  // throws
 std::string to_string(IntegratorMethod m);
 
 struct IntegratorSettings {
-  IntegratorMethod method = IntegratorMethod::cvode_adams;
+  IntegratorMethod method = IntegratorMethod::arkode_erk;
   double rtol = 1e-10;     // relative tolerance (CVODE / ARKODE)
   double atol = 1e-12;     // absolute tolerance, same units as each state component
   double rk4_step = 0.1;   // s, largest step of the fixed-step RK4

@@ -1,0 +1,169 @@
+// test_dynamics.cpp — the gyrostat equations (dynamics.hpp).
+//
+// 1. Torque-free body with spinning wheels, motors off: the inertial angular momentum D_i_b H_b and the kinetic
+//    energy are invariants of the exact equations [Markley & Crassidis 2014, Sec. 3.3.5]; CVODE at rtol 1e-13
+//    keeps both to <= 1e-10 relative over 10 orbits (60 000 s).
+// 2. The same case with RK4 (0.05 s) and CVODE agree (the two are independent methods).
+// 3. A pure spin about a principal axis of a diagonal inertia stays a pure spin (closed form: w constant,
+//    q(t) = rotation about the axis by |w| t).
+// 4. A wheel torque produces the opposite body torque: at w = 0, dH_b/dt = 0 and J' dw/dt = -tau_rw.
+// 5. A clamped wheel keeps its speed (dOmega/dt = 0) and the momentum balance still holds.
+// 6. The attitude part of the right-hand side is the quaternion kinematics, checked by finite differences.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "adcs/attitude.hpp"
+#include "adcs/dynamics.hpp"
+#include "adcs/integrator.hpp"
+
+using namespace adcs;
+
+namespace {
+struct Case {
+  BodyParams body;
+  HeldInputs u;
+};
+void rhs(double, const double* x, double* xdot, void* user) {
+  auto* c = static_cast<Case*>(user);
+  gyrostat_rhs(c->body, c->u, x, xdot);
+}
+Mat3 mission_inertia() {
+  Mat3 J;
+  J << 310.0, 1.11, 1.01, 1.11, 360.0, -0.35, 1.01, -0.35, 530.7;  // the assignment's table
+  return J;
+}
+void initial_state(double* x) {
+  const Vec4 q = quat_to_wxyz(quat_from_euler_zyx({0.3, -0.2, 1.1}));
+  const double s[10] = {q[0], q[1], q[2], q[3], 0.01, -0.02, 0.024, 150.0, -80.0, 300.0};
+  for (int i = 0; i < 10; ++i) x[i] = s[i];
+}
+}  // namespace
+
+TEST_CASE("torque-free gyrostat conserves inertial momentum and energy over 10 orbits", "[dynamics]") {
+  Case c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
+  double x[10];
+  initial_state(x);
+  const Vec3 H0 = inertial_momentum(c.body, x);
+  const double T0 = kinetic_energy(c.body, x);
+  IntegratorSettings s;
+  s.method = IntegratorMethod::cvode_adams;
+  s.rtol = 1e-13;
+  s.atol = 1e-15;
+  s.max_steps = 10000000;
+  auto integ = make_integrator(s, 10, rhs, &c);
+  integ->reset(0, x);
+  double worstH = 0, worstT = 0;
+  for (int k = 1; k <= 100; ++k) {  // 10 orbits of ~6000 s, checked every 600 s
+    integ->advance(600.0 * k, x);
+    worstH = std::max(worstH, (inertial_momentum(c.body, x) - H0).norm() / H0.norm());
+    worstT = std::max(worstT, std::fabs(kinetic_energy(c.body, x) - T0) / T0);
+  }
+  INFO("relative drift: H " << worstH << ", T " << worstT);
+  CHECK(worstH <= 1e-10);  // the requirement; conservation is exact in the equations, so only the solver errs
+  CHECK(worstT <= 1e-10);
+}
+
+TEST_CASE("CVODE and RK4 agree on the torque-free gyrostat", "[dynamics][integrator]") {
+  Case c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
+  double xa[10], xb[10];
+  initial_state(xa);
+  initial_state(xb);
+  IntegratorSettings sa;
+  sa.rtol = 1e-13;
+  sa.atol = 1e-15;
+  sa.max_steps = 1000000;
+  IntegratorSettings sb;
+  sb.method = IntegratorMethod::rk4;
+  sb.rk4_step = 0.05;
+  auto a = make_integrator(sa, 10, rhs, &c);
+  auto b = make_integrator(sb, 10, rhs, &c);
+  a->reset(0, xa);
+  b->reset(0, xb);
+  a->advance(2000, xa);
+  b->advance(2000, xb);
+  // RK4 at 0.05 s on rates of ~0.03 rad/s has a global error ~ (h w)^4 w t ~ 1e-12: agree to 1e-9.
+  for (int i = 0; i < 7; ++i) CHECK(xa[i] == Approx(xb[i]).margin(1e-9));
+  for (int i = 7; i < 10; ++i) CHECK(xa[i] == Approx(xb[i]).margin(1e-9));
+}
+
+TEST_CASE("a pure spin about a principal axis stays a pure spin", "[dynamics]") {
+  Mat3 J = Vec3(310, 360, 530.7).asDiagonal();
+  Case c{BodyParams(J, 0.01911), HeldInputs{}};
+  const double wz = 0.024;
+  double x[10] = {1, 0, 0, 0, 0, 0, wz, 0, 0, 100.0};  // a wheel spinning along the same axis
+  IntegratorSettings s;
+  s.rtol = 1e-12;
+  s.atol = 1e-14;
+  auto integ = make_integrator(s, 10, rhs, &c);
+  integ->reset(0, x);
+  const double t = 1000;
+  integ->advance(t, x);
+  CHECK(std::fabs(x[4]) < 1e-14);  // no transverse rate appears: exactly zero in the equations
+  CHECK(std::fabs(x[5]) < 1e-14);
+  CHECK(x[6] == Approx(wz).margin(1e-14));
+  // q(t) = (cos(w t / 2), 0, 0, sin(w t / 2)); tolerance: rtol 1e-12 over 24 rad of rotation
+  CHECK(x[0] == Approx(std::cos(wz * t / 2)).margin(1e-9));
+  CHECK(x[3] == Approx(std::sin(wz * t / 2)).margin(1e-9));
+  CHECK(std::fabs(x[1]) < 1e-12);
+  CHECK(std::fabs(x[2]) < 1e-12);
+}
+
+TEST_CASE("a wheel torque produces the opposite body torque", "[dynamics]") {
+  Mat3 J = Vec3(310, 360, 530.7).asDiagonal();
+  const double Jrw = 0.01911;
+  Case c{BodyParams(J, Jrw), HeldInputs{}};
+  c.u.tau_rw_b = Vec3(0.05, -0.02, 0.01);
+  const double x[10] = {1, 0, 0, 0, 0, 0, 0, 10, 20, 30};
+  double xd[10];
+  gyrostat_rhs(c.body, c.u, x, xd);
+  for (int k = 0; k < 3; ++k) {
+    // (J_kk - J_rw) dw_k/dt = -tau_k at w = 0 (diagonal J): exact up to rounding
+    CHECK(xd[4 + k] == Approx(-c.u.tau_rw_b[k] / (J(k, k) - Jrw)).epsilon(1e-14));
+    // total momentum unchanged: J dw/dt + J_rw dOmega/dt = 0
+    CHECK(J(k, k) * xd[4 + k] + Jrw * xd[7 + k] == Approx(0).margin(1e-16));
+  }
+}
+
+TEST_CASE("a clamped wheel holds its speed and the momentum balance holds", "[dynamics]") {
+  Case c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
+  c.u.tau_rw_b = Vec3(0.05, -0.02, 0.07);
+  c.u.m_mtq_b = Vec3(10, -20, 5);
+  c.u.b_i = Vec3(2e-5, -1e-5, 3e-5);
+  c.u.clamp_mask = 0b100;  // wheel Z held
+  double x[10];
+  initial_state(x);
+  double xd[10];
+  gyrostat_rhs(c.body, c.u, x, xd);
+  CHECK(xd[9] == 0.0);
+  // dH_b/dt = tau_mtq - w x H regardless of the clamp (the clamp torque is internal)
+  const Quat q(x[0], x[1], x[2], x[3]);
+  const Vec3 w(x[4], x[5], x[6]), Om(x[7], x[8], x[9]);
+  const Vec3 b_b = q.normalized().conjugate() * c.u.b_i;
+  const Vec3 H = c.body.J_b * w + c.body.J_rw * Om;
+  const Vec3 Hdot = c.body.J_b * Vec3(xd[4], xd[5], xd[6]) + c.body.J_rw * Vec3(xd[7], xd[8], xd[9]);
+  const Vec3 expected = c.u.m_mtq_b.cross(b_b) - w.cross(H);
+  for (int k = 0; k < 3; ++k) CHECK(Hdot[k] == Approx(expected[k]).margin(1e-15));
+  // the applied motor torque of the clamped wheel is what holds it: J_rw dw_z/dt
+  const Vec3 tau = applied_wheel_torque(c.body, c.u, x);
+  CHECK(tau[2] == Approx(c.body.J_rw * xd[6]).margin(1e-18));
+  CHECK(tau[0] == c.u.tau_rw_b[0]);
+}
+
+TEST_CASE("the attitude part of the right-hand side is the quaternion kinematics", "[dynamics]") {
+  Case c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
+  double x[10];
+  initial_state(x);
+  double xd[10];
+  gyrostat_rhs(c.body, c.u, x, xd);
+  // finite difference of the exact rotation q(t) = q0 (x) exp(w t / 2) for constant w, central, h = 1e-3 s
+  const Quat q0(x[0], x[1], x[2], x[3]);
+  const Vec3 w(x[4], x[5], x[6]);
+  auto at = [&](double t) {
+    const double a = w.norm() * t;
+    const Quat dq(Eigen::AngleAxisd(a, w.normalized()));
+    return quat_to_wxyz(q0 * dq);
+  };
+  const double h = 1e-3;
+  const Vec4 fd = (at(h) - at(-h)) / (2 * h);
+  for (int k = 0; k < 4; ++k) CHECK(xd[k] == Approx(fd[k]).margin(1e-10));  // O(h^2 |w|^3) ~ 1e-11
+}

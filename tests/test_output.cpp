@@ -1,0 +1,83 @@
+// test_output.cpp — CSV and atomic files (output.hpp).
+//
+// 1. Numbers round-trip a double exactly (std::to_chars shortest form, C++17 guarantee).
+// 2. An atomic file appears only on commit(); destroyed uncommitted it leaves neither the file nor its .tmp.
+// 3. The CSV header has exactly the column names of the interface, after '#' lines that state the conventions
+//    and the Sun vector.
+#include <catch2/catch.hpp>
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <unistd.h>
+
+#include "adcs/output.hpp"
+
+using namespace adcs;
+
+namespace {
+bool exists(const std::string& p) { return ::access(p.c_str(), F_OK) == 0; }
+std::string tmpdir() {
+  char tmpl[] = "/tmp/sunsim_test_XXXXXX";
+  return ::mkdtemp(tmpl);
+}
+}  // namespace
+
+TEST_CASE("numbers round-trip a double", "[output]") {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1e9, 1e9);
+  for (int i = 0; i < 10000; ++i) {
+    const double x = u(rng) * std::pow(10.0, static_cast<int>(rng() % 40) - 20);
+    const std::string s = format_double(x);
+    double y = 0;
+    std::from_chars(s.data(), s.data() + s.size(), y);
+    REQUIRE(y == x);
+  }
+}
+
+TEST_CASE("atomic files appear only when complete", "[output]") {
+  const std::string d = tmpdir();
+  {
+    AtomicFile f(d + "/a.txt");
+    f.write("partial");
+    CHECK(exists(d + "/a.txt.tmp"));
+    CHECK_FALSE(exists(d + "/a.txt"));
+  }  // destroyed uncommitted (an error, an interrupt)
+  CHECK_FALSE(exists(d + "/a.txt"));
+  CHECK_FALSE(exists(d + "/a.txt.tmp"));
+  write_file_atomic(d + "/b.txt", "done\n");
+  CHECK(exists(d + "/b.txt"));
+  CHECK_FALSE(exists(d + "/b.txt.tmp"));
+  std::remove((d + "/b.txt").c_str());
+  ::rmdir(d.c_str());
+}
+
+TEST_CASE("the CSV header names the columns of the interface", "[output]") {
+  const std::string d = tmpdir(), p = d + "/r.csv";
+  Scenario sc;
+  sc.name = "r";
+  {
+    CsvWriter w(p, sc, Vec3(0.25, 0.5, 0.8));
+    w.commit();
+  }
+  std::ifstream in(p);
+  std::string line, header, s_i;
+  while (std::getline(in, line)) {
+    if (line.rfind("# s_i = ", 0) == 0) s_i = line;
+    if (!line.empty() && line[0] != '#') {
+      header = line;
+      break;
+    }
+  }
+  CHECK(s_i == "# s_i = 0.25 0.5 0.8");
+  CHECK(header ==
+        "t_s,nu_deg,r_i_x_m,r_i_y_m,r_i_z_m,v_i_x_m_s,v_i_y_m_s,v_i_z_m_s,q_b_i_w,q_b_i_x,q_b_i_y,q_b_i_z,"
+        "w_b_bi_x_rad_s,w_b_bi_y_rad_s,w_b_bi_z_rad_s,s_b_x,s_b_y,s_b_z,point_err_deg,"
+        "tau_rw_x_Nm,tau_rw_y_Nm,tau_rw_z_Nm,Omega_rw_x_rpm,Omega_rw_y_rpm,Omega_rw_z_rpm,h_rw_norm_Nms,"
+        "b_b_x_nT,b_b_y_nT,b_b_z_nT,b_norm_nT,tau_mtq_x_Nm,tau_mtq_y_Nm,tau_mtq_z_Nm,"
+        "m_mtq_x_Am2,m_mtq_y_Am2,m_mtq_z_Am2,yaw_b_i_deg,pitch_b_i_deg,roll_b_i_deg,"
+        "yaw_b_e_deg,pitch_b_e_deg,roll_b_e_deg");
+  std::remove(p.c_str());
+  ::rmdir(d.c_str());
+}

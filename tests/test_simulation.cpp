@@ -1,0 +1,112 @@
+// test_simulation.cpp — whole runs through the library (simulation.hpp), against the full 24-h runs.
+//
+// 1. Regression: 2-h runs of both shipped configs reproduce the acquisition times that the full 24-h runs
+//    established (README "Results": 4000 RPM 2477.6 s / 2649.6 s, 6000 RPM 558.2 s / 658.5 s for 1 deg /
+//    0.1 deg). The run is deterministic; the bound of 2 s (20 control steps) allows another compiler's or libm's
+//    rounding to shift the saturated tumble slightly.
+// 2. Limits never exceeded (the requirement): wheel speed by at most 1e-9 of the limit, wheel torque
+//    <= 0.075 N m, each coil <= 30 A m^2, at every control sample.
+// 3. The 4000 RPM case saturates its wheels (the initial 12.74 N m s exceeds 8.0 N m s per wheel) and still
+//    acquires; the 6000 RPM case acquires first.
+// 4. Unloading: holding the Sun pointing with 500 RPM on each wheel, the chosen k_mtr (< 0) makes the wheel
+//    momentum decay over one orbit, while the opposite sign does not (the sign trap of the spec).
+// 5. RK4 at the control step and CVODE at tight tolerance give the same 10-minute run (independent methods).
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "adcs/config.hpp"
+#include "adcs/igrf.hpp"
+#include "adcs/units.hpp"
+
+using namespace adcs;
+
+namespace {
+const std::string src = SUNSIM_SOURCE_DIR;
+
+struct Collect final : SampleSink {
+  std::vector<Sample> rows;
+  void on_sample(const Sample& s) override { rows.push_back(s); }
+};
+
+struct NullSink final : SampleSink {
+  void on_sample(const Sample&) override {}
+};
+
+const IgrfModel& igrf() {
+  static const IgrfModel m = IgrfModel::load(src + "/data/igrf13coeffs.txt");  // test fixture, loaded once
+  return m;
+}
+
+Scenario scenario(const std::string& name, const std::vector<std::string>& sets) {
+  return load_run_config(src + "/configs/" + name + ".json", sets, src + "/data").scenario;
+}
+}  // namespace
+
+TEST_CASE("regression: 2-h runs reproduce the acquisition of the full runs", "[simulation]") {
+  struct Ref {
+    const char* name;
+    double t1, t01;
+  };
+  for (const Ref& r : {Ref{"case4000", 2477.6, 2649.6}, Ref{"case6000", 558.2, 658.5}}) {
+    const Scenario sc = scenario(r.name, {"duration_s=7200"});
+    NullSink sink;
+    const Summary s = run_simulation(sc, igrf(), sink);
+    INFO(r.name << ": t_acq_1deg " << s.t_acq_1deg << " t_acq_0p1deg " << s.t_acq_0p1deg);
+    CHECK(s.t_acq_1deg == Approx(r.t1).margin(2.0));
+    CHECK(s.t_acq_0p1deg == Approx(r.t01).margin(2.0));
+    CHECK(s.max_point_err_after_acq < units::deg_to_rad(0.01));
+    CHECK(s.max_wheel_speed <= sc.wheels.Omega_max * (1 + 1e-9));
+    CHECK(s.max_wheel_torque <= sc.wheels.tau_max * (1 + 1e-12));
+    CHECK(s.max_dipole <= sc.mtq.m_max);
+    CHECK(s.max_quat_norm_error < 1e-9);
+  }
+}
+
+TEST_CASE("the 4000 RPM case saturates its wheels and still acquires", "[simulation]") {
+  const Scenario sc = scenario("case4000", {"duration_s=3600"});
+  Collect c;
+  const Summary s = run_simulation(sc, igrf(), c);
+  CHECK(s.wheel_saturated_time > 100);  // at the limit for a long while during the tumble
+  CHECK(s.max_wheel_speed == Approx(sc.wheels.Omega_max).epsilon(1e-12));  // reaches it exactly ...
+  CHECK(s.max_speed_overshoot <= 1e-9 * sc.wheels.Omega_max);              // ... and never passes it
+  CHECK(s.t_acq_1deg > 0);
+  CHECK(s.t_acq_1deg < 3600);
+  for (const Sample& r : c.rows) REQUIRE(r.Omega_rw.cwiseAbs().maxCoeff() <= sc.wheels.Omega_max * (1 + 1e-9));
+}
+
+TEST_CASE("the unloading gain's sign makes the wheel momentum decay", "[simulation][actuators]") {
+  Scenario sc = scenario("case6000", {"duration_s=6000", "attitude.w_b_bi_rad_s=[0,0,0]",
+                                      "wheels.initial_speed_rpm=[500,-500,500]"});
+  const Vec3 s_i = sun_direction(sc);  // start pointing at the Sun: first row of D_b_i = s_i
+  sc.attitude0 = {std::atan2(s_i.y(), s_i.x()), std::asin(-s_i.z()), 0.0};
+  NullSink sink;
+  const double h0 = sc.wheels.J_rw * sc.Omega0_rw.norm();
+  const Summary good = run_simulation(sc, igrf(), sink);
+  sc.mtq.k_mtr = -sc.mtq.k_mtr;
+  const Summary bad = run_simulation(sc, igrf(), sink);
+  INFO("h0 " << h0 << " N m s; after one orbit: k < 0 -> " << good.h_rw_norm_end << ", k > 0 -> " << bad.h_rw_norm_end);
+  CHECK(good.h_rw_norm_end < 0.01 * h0);  // one orbit removes > 99 %
+  CHECK(bad.h_rw_norm_end > h0);          // the wrong sign pumps momentum in
+  CHECK(good.max_point_err_after_acq < units::deg_to_rad(0.01));  // pointing held while the coils work
+}
+
+TEST_CASE("RK4 and CVODE give the same run", "[simulation][integrator]") {
+  const Scenario a = scenario("case6000", {"duration_s=600", "integrator.rtol=1e-13", "integrator.atol=1e-15"});
+  const Scenario b = scenario("case6000", {"duration_s=600", "integrator.method=\"rk4\""});
+  Collect ca, cb;
+  run_simulation(a, igrf(), ca);
+  run_simulation(b, igrf(), cb);
+  REQUIRE(ca.rows.size() == cb.rows.size());
+  double dp = 0, dw = 0;
+  for (std::size_t i = 0; i < ca.rows.size(); ++i) {
+    dp = std::max(dp, std::fabs(ca.rows[i].point_err - cb.rows[i].point_err));
+    dw = std::max(dw, (ca.rows[i].Omega_rw - cb.rows[i].Omega_rw).cwiseAbs().maxCoeff());
+  }
+  INFO("max differences: pointing " << dp << " rad, wheel speed " << dw << " rad/s");
+  // RK4 at 0.1 s is self-converged here (it agrees with RK4 at 0.025 s to 3e-12 deg and 1e-9 RPM: rates are
+  // <= 0.03 rad/s); CVODE at rtol 1e-13 restarted 6000 times carries a global error of a few 1e-7 deg, which
+  // the wheel loop (kd / J_rw ~ 1000 1/s) turns into ~1e-5 rad/s of wheel speed. Bounds: 1e-6 deg, 1e-4 rad/s.
+  CHECK(dp < units::deg_to_rad(1e-6));
+  CHECK(dw < 1e-4);
+}

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "adcs/config.hpp"
 #include "adcs/error.hpp"
 #include "adcs/orbit.hpp"
 #include "adcs/time.hpp"
@@ -70,6 +71,8 @@ struct PropagateArgs {
   Flag t0{"--t0", "S", "finite, <= --t1"};
   Flag t1{"--t1", "S", "finite, >= --t0"};
   Flag dt{"--dt", "S", "finite, > 0"};
+  std::string config;  // a run config: the orbit and the epoch come from it
+  CLI::Option* config_option = nullptr;
 };
 
 std::vector<double> parse_times(const Flag& flag) {
@@ -159,14 +162,34 @@ adcs::KeplerElements elements(const PropagateArgs& args) {
 }
 
 void run(const PropagateArgs& args, const Context& ctx) {
-  const adcs::KeplerElements el = elements(args);
+  adcs::KeplerElements el;
   adcs::UtcCalendar epoch;
-  try {
-    epoch = adcs::parse_utc(args.epoch.given() ? args.epoch.text : std::string(default_epoch));
-  } catch (const adcs::ConfigError& err) {
-    throw adcs::ConfigError(std::string("--epoch: ") + err.what());
+  std::vector<double> times;
+  if (args.config_option->count() > 0) {
+    // The orbit and the epoch of a run config; times default to the run's output grid.
+    for (const Flag* f : {&args.a_km, &args.e, &args.i_deg, &args.raan_deg, &args.argp_deg, &args.mean_deg,
+                          &args.true_deg, &args.epoch}) {
+      if (f->given()) throw adcs::ConfigError(f->name + " cannot be combined with --config (the config gives the orbit)");
+    }
+    const adcs::Scenario sc = adcs::load_run_config(args.config, {}, ctx.data_dir).scenario;
+    el = sc.orbit;
+    epoch = sc.epoch_utc;
+    const bool any_times = args.times.given() || args.t0.given() || args.t1.given() || args.dt.given();
+    if (any_times) {
+      times = sample_times(args);
+    } else {
+      const long n = std::lround(sc.duration / sc.output_dt);
+      for (long k = 0; k <= n; ++k) times.push_back(static_cast<double>(k) * sc.output_dt);
+    }
+  } else {
+    el = elements(args);
+    try {
+      epoch = adcs::parse_utc(args.epoch.given() ? args.epoch.text : std::string(default_epoch));
+    } catch (const adcs::ConfigError& err) {
+      throw adcs::ConfigError(std::string("--epoch: ") + err.what());
+    }
+    times = sample_times(args);
   }
-  const std::vector<double> times = sample_times(args);
   const adcs::TwoBodyOrbit orbit(el);
   if (ctx.verbose) {
     std::cerr << "sunsim propagate: epoch " << adcs::format_utc(epoch) << ", a = " << shortest(el.a)
@@ -217,6 +240,10 @@ void add_propagate_command(CLI::App& app, Context& ctx) {
   add(args->t0, "first sample time, s from the epoch");
   add(args->t1, "last sample time, s from the epoch (included when t1 - t0 is a multiple of dt)");
   add(args->dt, "sample step, s");
+  args->config_option = cmd->add_option("--config", args->config,
+                                        "take the orbit and epoch from a run config (JSON) instead of the flags; "
+                                        "times default to the run's output grid")
+                            ->check(CLI::ExistingFile);
   cmd->footer(
       "Output (stdout): CSV, one header line then one row per sample time; numbers are the shortest text that\n"
       "round-trips the double. Columns:\n"

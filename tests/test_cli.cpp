@@ -59,7 +59,7 @@ TEST_CASE("a bad config exits 3, names the key and writes nothing", "[cli]") {
   remove_dir(d);
 }
 
-TEST_CASE("--print-config round-trips", "[cli]") {
+TEST_CASE("print-config round-trips", "[cli]") {
   const std::string d = make_temp_dir();
   const CommandResult a = run_sunsim("--config " + src + "/configs/case4000.json --print-config --set duration_s=60");
   REQUIRE(a.status == 0);

@@ -1,0 +1,105 @@
+// bench_igrf.cpp — speed of the IGRF synthesis (igrf.hpp), the simulation's per-control-step cost.
+//
+// Loads data/igrf13coeffs.txt once, then times 1e6 evaluations of field_ned_nT (the hot path: geodetic point in
+// SI, degree 13 at date 2022.42) over a spread of 4096 points (all latitudes and longitudes, heights 300-800 km),
+// and the same for synth (validated public entry, degrees) and for a date of a degree-10 interval (1950.0; the sum
+// runs to degree 13 over zeros, so it costs the same). Five repeats of
+// each; the median is reported. A checksum of all results keeps the compiler from removing the work.
+// Target (the simulation's budget): <= 0.3 us per evaluation of field_ned_nT.
+// Output: a table, then one machine-readable line `BENCH igrf_us_per_eval=... ...`.
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <vector>
+
+#include "adcs/igrf.hpp"
+#include "adcs/units.hpp"
+
+namespace {
+
+struct Timing {
+  double us_per_eval;  // median
+  double evals_per_s;  // from the median
+  double us_best;      // fastest repeat (less sensitive to other load on the machine)
+};
+
+/// Median over `repeats` runs of `body(n)` (which performs n evaluations), in microseconds per evaluation.
+template <class Body>
+Timing time_median(int repeats, std::size_t n, Body&& body) {
+  std::vector<double> us;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    body(n);
+    const auto t1 = std::chrono::steady_clock::now();
+    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count() / double(n));
+  }
+  std::sort(us.begin(), us.end());
+  const double med = us[us.size() / 2];
+  return Timing{med, 1e6 / med, us.front()};
+}
+
+}  // namespace
+
+int main() {
+  using adcs::units::deg;
+  const adcs::IgrfModel model = adcs::IgrfModel::load(SUNSIM_SOURCE_DIR "/data/igrf13coeffs.txt");
+
+  // A spread of points from a fixed linear congruential sequence (reproducible, no global state).
+  constexpr std::size_t n_points = 4096;
+  std::vector<adcs::Geodetic> pts(n_points);
+  std::uint64_t s = 0x9E3779B97F4A7C15ull;
+  auto uniform = [&s]() {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return double(s >> 11) * (1.0 / 9007199254740992.0);
+  };
+  for (auto& p : pts) {
+    p.lat = (uniform() * 180.0 - 90.0) * deg;
+    p.lon = (uniform() * 360.0 - 180.0) * deg;
+    p.h = 300e3 + uniform() * 500e3;
+  }
+
+  const std::size_t n = 1000000;
+  const int repeats = 5;
+  double checksum = 0;
+
+  auto hot = [&](double year) {
+    return [&, year](std::size_t count) {
+      double acc = 0;
+      for (std::size_t i = 0; i < count; ++i) {
+        const adcs::Vec3 b = model.field_ned_nT(year, pts[i % n_points]);
+        acc += b.x() + 1e-3 * b.y() + 1e-6 * b.z();
+      }
+      checksum += acc;
+    };
+  };
+  auto validated = [&](std::size_t count) {
+    double acc = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      const adcs::Geodetic& p = pts[i % n_points];
+      const adcs::IgrfField b = model.synth(false, 2022.42, 1, p.h / 1000.0, 90.0 - p.lat / deg, p.lon / deg);
+      acc += b.x + 1e-3 * b.y + 1e-6 * b.z + 1e-9 * b.f;
+    }
+    checksum += acc;
+  };
+
+  hot(2022.42)(n / 10);  // warm-up
+  const Timing t_hot = time_median(repeats, n, hot(2022.42));
+  const Timing t_synth = time_median(repeats, n, validated);
+  const Timing t_deg10 = time_median(repeats, n, hot(1950.0));
+
+  std::printf("IGRF-13 synthesis, %zu evaluations x %d repeats (median), %zu geodetic points, h 300-800 km\n", n,
+              repeats, n_points);
+  std::printf("%-40s %14s %16s %14s\n", "entry", "evals/s", "us/eval median", "us/eval best");
+  const auto row = [](const char* name, const Timing& t) {
+    std::printf("%-40s %14.3e %16.4f %14.4f\n", name, t.evals_per_s, t.us_per_eval, t.us_best);
+  };
+  row("field_ned_nT, 2022.42 (degree 13)", t_hot);
+  row("synth (validated, degrees), 2022.42", t_synth);
+  row("field_ned_nT, 1950.0 (degree-10 interval)", t_deg10);
+  std::printf("checksum %.17g\n", checksum);
+  std::printf("BENCH igrf_us_per_eval=%.4f igrf_evals_per_s=%.4g igrf_us_per_eval_best=%.4f "
+              "igrf_synth_us_per_eval=%.4f igrf_deg10_us_per_eval=%.4f target_us_per_eval=0.3\n",
+              t_hot.us_per_eval, t_hot.evals_per_s, t_hot.us_best, t_synth.us_per_eval, t_deg10.us_per_eval);
+  return 0;
+}

@@ -1,0 +1,408 @@
+// igrf.cpp — IGRF synthesis (a double-precision port of igrf13syn) and the reader of its coefficient table.
+//
+// References: see igrf.hpp ([1] Alken et al. 2021, [2] igrf13syn in igrf13.f, [3] Langel 1987, [4] Winch et al.
+// 2005, [5] NIMA TR8350.2). The algorithm, per evaluation:
+//   1. Interval: the epochs bracketing the date, found by exact comparison; each coefficient is then
+//      base + (date - start) * rate (one multiply-add; the rates are precomputed at load) [1, Eq. 2], [2].
+//   2. Geodetic -> geocentric (itype 1) in closed form [2]: rho^2 = a^2 sin^2 th + b^2 cos^2 th,
+//      r^2 = h (h + 2 rho) + (a^4 sin^2 th + b^4 cos^2 th) / rho^2, cos d = (h + rho) / r,
+//      sin d = (a^2 - b^2) cos th sin th / (rho r), and the colatitude turned by d.
+//   3. Schmidt semi-normalised P_n^m(cos th) by the recurrences of [2] ([3], [4]), per column m:
+//      P_n^m = (2n-1)/sqrt(n^2-m^2) cos th P_{n-1}^m - sqrt(((n-1)^2-m^2)/(n^2-m^2)) P_{n-2}^m  (m < n),
+//      P_n^n = sqrt(1 - 1/(2n)) sin th P_{n-1}^{n-1} (n >= 2), P_1^1 = sin th.
+//      Each column is linear in P, so for m >= 1 the port carries P~_n^m = P_n^m / sin th (the same recurrence,
+//      P~_1^1 = 1): this is what the east component needs, and it holds at the poles with no division.
+//      cos(m phi), sin(m phi) by the angle-addition recurrence (two trig calls per evaluation).
+//   4. Sum [2]: x = sum (a/r)^(n+2) (g cos + h sin) dP/dth, y = sum (a/r)^(n+2) m (g sin - h cos) P / sin th,
+//      z = -sum (a/r)^(n+2) (n+1) (g cos + h sin) P, with the derivative from the identities [3], [4]
+//        sin th dP_n^m/dth = n cos th P_n^m - sqrt(n^2 - m^2) P_{n-1}^m, i.e. dP_n^m/dth = n cos th P~_n^m -
+//        sqrt(n^2 - m^2) P~_{n-1}^m (m >= 1), and dP_n^0/dth = -sqrt(n(n+1)/2) sin th P~_n^1,
+//      so that per row x_n = n cos th S - W - g_n^0 sqrt(n(n+1)/2) sin th P~_n^1 with S = sum_m>=1 (g cos +
+//      h sin) P~_n^m and W = sum_m>=1 (g cos + h sin) sqrt(n^2-m^2) P~_{n-1}^m; z_n = g_n^0 P_n^0 + sin th S.
+//      At a pole (sin th = 0) P~_n^1 stays finite and P~_n^m = 0 for m >= 2, so y = sum (g sin - h cos) P~_n^1:
+//      the limit igrf13syn takes in its branch `q(k)*ct` (there q = dP/dth = cos th P~, q ct = P~), at both
+//      poles, without a special case.
+//   5. Geodetic output: rotate (x, z) back by d [2].
+#include "adcs/igrf.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include "adcs/error.hpp"
+#include "adcs/units.hpp"
+
+namespace adcs {
+namespace {
+
+constexpr double reference_radius_km = 6371.2;  // [1, Eq. 1], [2]
+constexpr double a_km = units::m_to_km(wgs84::a);  // WGS84 semi-major axis [5]
+constexpr double b_km = units::m_to_km(wgs84::b);  // WGS84 semi-minor axis, a (1 - f) [5]
+constexpr double a2 = a_km * a_km;
+constexpr double b2 = b_km * b_km;
+constexpr int slots = IgrfModel::degree_capacity + 1;  // orders m = 0 .. capacity
+
+constexpr int slot(int n, int m) { return n * (n + 1) / 2 + m; }
+
+// Complete unrolling of the synthesis loops (compile-time bounds): a hint, without effect on the results.
+#if defined(__clang__)
+#define SUNSIM_IGRF_UNROLL _Pragma("unroll")
+#elif defined(__GNUC__)
+#define SUNSIM_IGRF_UNROLL _Pragma("GCC unroll 16")
+#else
+#define SUNSIM_IGRF_UNROLL
+#endif
+
+/// Splits at blanks, tabs and carriage returns.
+std::vector<std::string_view> split_ws(std::string_view s) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
+    std::size_t j = i;
+    while (j < s.size() && !(s[j] == ' ' || s[j] == '\t' || s[j] == '\r')) ++j;
+    if (j > i) out.push_back(s.substr(i, j - i));
+    i = j;
+  }
+  return out;
+}
+
+/// The whole token as a finite decimal number (locale-independent).
+bool parse_number(std::string_view tok, double& v) {
+  if (tok.empty()) return false;
+  const char* first = tok.data();
+  const char* last = tok.data() + tok.size();
+  if (*first == '+') ++first;
+  const auto [ptr, ec] = std::from_chars(first, last, v, std::chars_format::general);
+  return ec == std::errc() && ptr == last && std::isfinite(v);
+}
+
+bool parse_int(std::string_view tok, int& v) {
+  const char* last = tok.data() + tok.size();
+  const auto [ptr, ec] = std::from_chars(tok.data(), last, v);
+  return !tok.empty() && ec == std::errc() && ptr == last;
+}
+
+/// Shortest round-trip decimal of v.
+std::string fmt(double v) {
+  char buf[40];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+/// A year as written in the table's header: at least one decimal ("1900.0", "2022.5").
+std::string fmt_year(double v) {
+  std::string s = fmt(v);
+  if (std::isfinite(v) && s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+[[noreturn]] void fail(const std::string& path, long line, const std::string& what) {
+  throw DataError("igrf: " + path + ":" + std::to_string(line) + ": " + what);
+}
+
+/// The SV column label "YYYY-YY" (or "YYYY-YYYY"): its start and end years. False if it is not one.
+bool parse_sv_label(std::string_view tok, double& start, double& end) {
+  const std::size_t dash = tok.find('-', 1);
+  if (dash == std::string_view::npos) return false;
+  int tail = 0;
+  const std::string_view tail_tok = tok.substr(dash + 1);
+  if (!parse_number(tok.substr(0, dash), start) || !parse_int(tail_tok, tail) || tail < 0) return false;
+  if (tail_tok.size() == 2) {
+    end = std::floor(start / 100.0) * 100.0 + tail;
+    if (end <= start) end += 100.0;
+  } else if (tail_tok.size() == 4) {
+    end = tail;
+  } else {
+    return false;
+  }
+  return end > start;
+}
+
+/// Highest degree with a non-zero coefficient in one column (0 if none).
+int column_degree(const std::vector<double>& col_g, const std::vector<double>& col_h, int nmax) {
+  for (int n = nmax; n >= 1; --n)
+    for (int m = 0; m <= n; ++m)
+      if (col_g[slot(n, m)] != 0.0 || col_h[slot(n, m)] != 0.0) return n;
+  return 0;
+}
+
+}  // namespace
+
+IgrfModel IgrfModel::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw DataError("igrf: cannot open coefficient table '" + path + "'");
+
+  IgrfModel model;
+  model.source_ = path;
+  const std::string layout = "'g/h n m <epoch> ... <epoch> <SV label YYYY-YY>'";
+  bool have_header = false;
+  std::size_t n_epochs = 0;
+  // Raw columns (epochs, then SV) of g and h per slot, and the line where each (type, n, m) was read.
+  std::vector<std::vector<double>> col_g, col_h;
+  std::vector<long> line_g(slot_count, 0), line_h(slot_count, 0);
+  int nmax = 0;
+
+  std::string text;
+  long line = 0;
+  while (std::getline(in, text)) {
+    ++line;
+    const auto tok = split_ws(text);
+    if (tok.empty() || tok[0].front() == '#') continue;
+
+    if (tok[0] == "g/h") {  // the header [2]: epochs and the SV label
+      if (have_header) fail(path, line, "a second header line");
+      if (tok.size() < 5 || tok[1] != "n" || tok[2] != "m")
+        fail(path, line, "header must read " + layout + ", got '" + text + "'");
+      for (std::size_t i = 3; i + 1 < tok.size(); ++i) {
+        double e = 0;
+        if (!parse_number(tok[i], e))
+          fail(path, line, "header column " + std::to_string(i + 1) + ": epoch '" + std::string(tok[i]) +
+                               "' is not a number (layout " + layout + ")");
+        if (!model.epochs_.empty() && !(e > model.epochs_.back()))
+          fail(path, line, "epoch " + fmt_year(e) + " does not follow " + fmt_year(model.epochs_.back()));
+        model.epochs_.push_back(e);
+      }
+      double sv_start = 0, sv_end = 0;
+      if (!parse_sv_label(tok.back(), sv_start, sv_end))
+        fail(path, line, "last header column '" + std::string(tok.back()) +
+                             "' is not an SV label 'YYYY-YY' (layout " + layout + ")");
+      if (sv_start != model.epochs_.back())
+        fail(path, line, "SV column '" + std::string(tok.back()) + "' does not start at the last epoch " +
+                             fmt_year(model.epochs_.back()));
+      model.sv_end_ = sv_end;
+      model.max_date_ = sv_end + (sv_end - sv_start);
+      n_epochs = model.epochs_.size();
+      col_g.assign(n_epochs + 1, std::vector<double>(slot_count, 0.0));
+      col_h = col_g;
+      have_header = true;
+      continue;
+    }
+
+    const bool is_g = tok[0] == "g";
+    if (!is_g && tok[0] != "h") {
+      if (!have_header) continue;  // descriptive line before the header ("c/s deg ord IGRF ...")
+      fail(path, line, "expected a coefficient row 'g|h n m' and " + std::to_string(n_epochs + 1) +
+                           " values, got '" + text + "'");
+    }
+    if (!have_header) fail(path, line, "coefficient row before the header line " + layout + " (wrong layout)");
+    const std::size_t want = 3 + n_epochs + 1;
+    if (tok.size() < want)
+      fail(path, line, "truncated row: expected " + std::to_string(want) + " columns (g/h n m, " +
+                           std::to_string(n_epochs) + " epochs, SV), got " + std::to_string(tok.size()));
+    if (tok.size() > want)
+      fail(path, line, "too many columns: expected " + std::to_string(want) + " (g/h n m, " +
+                           std::to_string(n_epochs) + " epochs, SV), got " + std::to_string(tok.size()));
+    int n = 0, m = 0;
+    if (!parse_int(tok[1], n) || !parse_int(tok[2], m))
+      fail(path, line, "n and m must be integers, got '" + std::string(tok[1]) + "' '" + std::string(tok[2]) + "'");
+    if (n < 1 || n > degree_capacity)
+      fail(path, line, "degree n = " + std::to_string(n) + " outside 1.." + std::to_string(degree_capacity));
+    if (m < (is_g ? 0 : 1) || m > n)
+      fail(path, line, std::string(tok[0]) + " order m = " + std::to_string(m) + " outside " + (is_g ? "0" : "1") +
+                           ".." + std::to_string(n) + " for n = " + std::to_string(n));
+    std::vector<long>& seen = is_g ? line_g : line_h;
+    const int k = slot(n, m);
+    if (seen[k] != 0)
+      fail(path, line, "duplicate coefficient " + std::string(tok[0]) + " " + std::to_string(n) + " " +
+                           std::to_string(m) + " (first at line " + std::to_string(seen[k]) + ")");
+    seen[k] = line;
+    for (std::size_t c = 0; c <= n_epochs; ++c) {
+      double v = 0;
+      if (!parse_number(tok[3 + c], v))
+        fail(path, line, "non-numeric token '" + std::string(tok[3 + c]) + "' in column " + std::to_string(4 + c) +
+                             " (" + (c < n_epochs ? "epoch " + fmt_year(model.epochs_[c]) : std::string("SV")) +
+                             ")");
+      (is_g ? col_g : col_h)[c][k] = v;
+    }
+    nmax = std::max(nmax, n);
+  }
+  if (in.bad()) fail(path, line, "read error");
+  if (!have_header) fail(path, line, "end of file without a header line " + layout + " (wrong layout)");
+  if (nmax == 0) fail(path, line, "end of file without coefficient rows");
+  for (int n = 1; n <= nmax; ++n)
+    for (int m = 0; m <= n; ++m) {
+      const char* missing = line_g[slot(n, m)] == 0 ? "g" : (m > 0 && line_h[slot(n, m)] == 0) ? "h" : nullptr;
+      if (missing)
+        fail(path, line, std::string("end of table without coefficient ") + missing + " " + std::to_string(n) + " " +
+                             std::to_string(m) + " (a degree-" + std::to_string(nmax) +
+                             " table lists g n m for 0 <= m <= n and h n m for 1 <= m <= n)");
+    }
+  model.max_degree_ = nmax;
+
+  // Intervals [1, Eq. 2], [2]: epoch i to i+1 (rate = difference / span); the last from the last epoch with SV.
+  std::vector<int> col_degree(n_epochs + 1);
+  for (std::size_t c = 0; c <= n_epochs; ++c) col_degree[c] = column_degree(col_g[c], col_h[c], nmax);
+  model.interval_degree_.resize(n_epochs);
+  model.coef_.assign(n_epochs * slot_count, Coef{0, 0, 0, 0});
+  for (std::size_t i = 0; i < n_epochs; ++i) {
+    const bool last = i + 1 == n_epochs;
+    const double span = last ? 1.0 : model.epochs_[i + 1] - model.epochs_[i];
+    model.interval_degree_[i] = std::max(col_degree[i], col_degree[i + 1]);
+    for (int k = 0; k < slot_count; ++k) {
+      Coef& c = model.coef_[i * slot_count + k];
+      c.g = col_g[i][k];
+      c.h = col_h[i][k];
+      c.dg = last ? col_g[i + 1][k] : (col_g[i + 1][k] - col_g[i][k]) / span;
+      c.dh = last ? col_h[i + 1][k] : (col_h[i + 1][k] - col_h[i][k]) / span;
+    }
+  }
+
+  // Recurrence factors [2], [3], [4] (step 3 above).
+  for (int n = 1; n <= degree_capacity; ++n) {
+    if (n >= 2) model.rec_a_[slot(n, n)] = std::sqrt(1.0 - 0.5 / n);
+    for (int m = 0; m < n; ++m) {
+      const double d = std::sqrt(double(n * n - m * m));
+      model.rec_a_[slot(n, m)] = (2.0 * n - 1.0) / d;
+      model.rec_b_[slot(n, m)] = std::sqrt(double((n - 1) * (n - 1) - m * m)) / d;  // 0 for m = n - 1
+      if (m >= 1) model.deriv_e_[slot(n, m)] = d;                                   // 0 for m = n
+    }
+    model.deriv_0_[n] = std::sqrt(0.5 * n * (n + 1));
+  }
+  return model;
+}
+
+std::size_t IgrfModel::interval_at(double year_dec) const {
+  if (year_dec >= epochs_.back()) return epochs_.size() - 1;
+  const auto it = std::upper_bound(epochs_.begin(), epochs_.end(), year_dec);  // first epoch > year_dec
+  return it == epochs_.begin() ? 0 : std::size_t(it - epochs_.begin()) - 1;
+}
+
+int IgrfModel::degree_at(double year_dec) const { return interval_degree_[interval_at(year_dec)]; }
+
+template <bool Sv>
+IgrfField IgrfModel::sum_geocentric(std::size_t iv, double dt, double r_km, double st, double ct, double cl,
+                                    double sl) const {
+  // The (g, h) pairs are handled as 2-vectors (one SIMD register where the target has one): (g, h) . (cos, sin)
+  // is the g cos + h sin of step 4 and (g, h) . (m sin, -m cos) the east term.
+  using Pair = Eigen::Array2d;
+  using PairIn = Eigen::Map<const Pair, Eigen::Aligned16>;
+  // Always degree_capacity: slots beyond the interval's degree hold zeros, which add exact zeros, and a
+  // compile-time bound lets the compiler unroll the rows and orders (about 10 % faster).
+  constexpr int nmax = degree_capacity;
+  const Coef* c = coef_.data() + iv * slot_count;
+  alignas(16) double cs[2 * slots];   // (cos m phi, sin m phi) by angle addition
+  alignas(16) double mcs[2 * slots];  // (m sin m phi, -m cos m phi)
+  cs[0] = 1.0;
+  cs[1] = 0.0;
+  mcs[0] = mcs[1] = 0.0;
+  for (int m = 1; m <= nmax; ++m) {
+    cs[2 * m] = cs[2 * m - 2] * cl - cs[2 * m - 1] * sl;
+    cs[2 * m + 1] = cs[2 * m - 1] * cl + cs[2 * m - 2] * sl;
+    mcs[2 * m] = m * cs[2 * m + 1];
+    mcs[2 * m + 1] = -m * cs[2 * m];
+  }
+  // pt: P_n^0 at slot(n, 0), P~_n^m = P_n^m / sin th at slot(n, m >= 1) (step 3 above).
+  double pt[slot_count];
+  pt[0] = 1.0;
+  const double ratio = reference_radius_km / r_km;
+  double rr = ratio * ratio;
+  double x = 0, y = 0, z = 0;
+  SUNSIM_IGRF_UNROLL
+  for (int n = 1; n <= nmax; ++n) {
+    const int k0 = slot(n, 0), k1 = slot(n - 1, 0);
+    // Row n-2 at slot(n-2, m); for m = n-1 this lands on slot(n-1, 0), which is finite, and rec_b = 0 there.
+    const int k2 = n >= 2 ? slot(n - 2, 0) : 0;
+    const double p0 = rec_a_[k0] * ct * pt[k1] - rec_b_[k0] * pt[k2];
+    pt[k0] = p0;
+    Pair s = Pair::Zero(), east = Pair::Zero(), w = Pair::Zero();  // S, the east sum and W of step 4 (g, h parts)
+    const auto add = [&](int m, double pk) {  // adds the (n, m) terms to S and east; returns (g, h) (cos, sin)
+      const Coef& cf = c[k0 + m];
+      Pair gh;
+      if constexpr (Sv)
+        gh = PairIn(&cf.dg);  // SV: the rates alone [2]
+      else
+        gh = PairIn(&cf.g) + dt * PairIn(&cf.dg);  // [1, Eq. 2]
+      const Pair ghc = gh * PairIn(cs + 2 * m);
+      s += ghc * pk;
+      east += gh * PairIn(mcs + 2 * m) * pk;
+      return ghc;
+    };
+    SUNSIM_IGRF_UNROLL
+    for (int m = 1; m < n; ++m) {
+      const int k = k0 + m;
+      const double p1 = pt[k1 + m];  // P~_{n-1}^m
+      const double pk = rec_a_[k] * ct * p1 - rec_b_[k] * pt[k2 + m];
+      pt[k] = pk;
+      w += add(m, pk) * (deriv_e_[k] * p1);
+    }
+    const double pnn = n == 1 ? 1.0 : rec_a_[k0 + n] * st * pt[k1 + n - 1];  // P~_n^n (no W term: e = 0)
+    pt[k0 + n] = pnn;
+    add(n, pnn);
+    const double s_n = s.sum();
+    const Coef& c0 = c[k0];
+    const double g0 = Sv ? c0.dg : c0.g + dt * c0.dg;
+    const double xn = n * ct * s_n - w.sum() - g0 * deriv_0_[n] * st * pt[k0 + 1];
+    const double zn = g0 * p0 + st * s_n;
+    rr *= ratio;  // (a/r)^(n+2)
+    x += rr * xn;
+    y += rr * east.sum();
+    z -= rr * (n + 1) * zn;
+  }
+  return IgrfField{x, y, z, 0.0};
+}
+
+template <bool Sv>
+IgrfField IgrfModel::eval_geodetic(std::size_t iv, double dt, double alt_km, double st, double ct, double cl,
+                                   double sl) const {
+  // Geodetic -> geocentric in closed form [2] (WGS84, double precision).
+  const double one = a2 * st * st;
+  const double two = b2 * ct * ct;
+  const double three = one + two;
+  const double rho = std::sqrt(three);
+  const double r = std::sqrt(alt_km * (alt_km + 2.0 * rho) + (a2 * one + b2 * two) / three);
+  const double cd = (alt_km + rho) / r;
+  const double sd = (a2 - b2) / rho * ct * st / r;
+  const double ct_c = ct * cd - st * sd;
+  const double st_c = st * cd + ct * sd;
+  const IgrfField s = sum_geocentric<Sv>(iv, dt, r, st_c, ct_c, cl, sl);
+  return IgrfField{s.x * cd + s.z * sd, s.y, s.z * cd - s.x * sd, 0.0};  // back to the geodetic frame [2]
+}
+
+IgrfField IgrfModel::synth(bool sv, double date, int itype, double alt_km, double colat_deg,
+                           double elong_deg) const {
+  if (!(date >= first_epoch() && date <= max_date_))
+    throw ConfigError("igrf: date " + fmt(date) + " outside the table's range " + fmt_year(first_epoch()) + "–" +
+                      fmt_year(max_date_) + " (" + source_ + ")");
+  if (itype != 1 && itype != 2)
+    throw ConfigError("igrf: itype " + std::to_string(itype) + " is not 1 (geodetic) or 2 (geocentric)");
+  if (!(colat_deg >= 0.0 && colat_deg <= 180.0))
+    throw ConfigError("igrf: colat_deg " + fmt(colat_deg) + " outside [0, 180]");
+  if (!std::isfinite(elong_deg)) throw ConfigError("igrf: elong_deg " + fmt(elong_deg) + " is not finite");
+  if (!std::isfinite(alt_km)) throw ConfigError("igrf: alt_km " + fmt(alt_km) + " is not finite");
+  if (itype == 2 && !(alt_km > 0.0))
+    throw ConfigError("igrf: alt_km " + fmt(alt_km) + " (itype 2: geocentric radius) must be > 0");
+  if (itype == 1 && !(alt_km > -b_km))  // keeps the point off the Earth's centre (r > 0)
+    throw ConfigError("igrf: alt_km " + fmt(alt_km) + " (itype 1: height above WGS84) must be > -" + fmt(b_km));
+
+  const std::size_t iv = interval_at(date);
+  const double dt = date - epochs_[iv];
+  const double th = units::deg_to_rad(colat_deg);
+  const double st = colat_deg == 180.0 ? 0.0 : std::sin(th);  // the south pole exactly (sin(pi) != 0 in binary)
+  const double ct = colat_deg == 180.0 ? -1.0 : std::cos(th);
+  const double lam = units::deg_to_rad(elong_deg);
+  const double cl = std::cos(lam), sl = std::sin(lam);
+  IgrfField b;
+  if (itype == 1)
+    b = sv ? eval_geodetic<true>(iv, dt, alt_km, st, ct, cl, sl)
+           : eval_geodetic<false>(iv, dt, alt_km, st, ct, cl, sl);
+  else
+    b = sv ? sum_geocentric<true>(iv, dt, alt_km, st, ct, cl, sl)
+           : sum_geocentric<false>(iv, dt, alt_km, st, ct, cl, sl);
+  b.f = std::sqrt(b.x * b.x + b.y * b.y + b.z * b.z);
+  return b;
+}
+
+Vec3 IgrfModel::field_ned_nT(double year_dec, const Geodetic& p) const {
+  const std::size_t iv = interval_at(year_dec);
+  // colatitude = pi/2 - lat: sin(colat) = cos(lat), cos(colat) = sin(lat)
+  const IgrfField b = eval_geodetic<false>(iv, year_dec - epochs_[iv], units::m_to_km(p.h), std::cos(p.lat),
+                                           std::sin(p.lat), std::cos(p.lon), std::sin(p.lon));
+  return Vec3(b.x, b.y, b.z);
+}
+
+}  // namespace adcs

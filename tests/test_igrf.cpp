@@ -1,0 +1,528 @@
+// test_igrf.cpp — IgrfModel (igrf.hpp) and the `sunsim igrf` calculator.
+//
+// 1. Reference vectors: 212 cases of the official igrf13syn (tests/data/igrf13_reference_vectors.txt, see
+//    tests/data/README.md), within 0.02 nT per component and in F; the measured maxima are printed.
+// 2. Poles: colat 0 and 180 (geodetic and geocentric) are finite and the limit of nearby colatitudes.
+// 3. Time: continuity at every epoch; 2019.999999 belongs to the 2015-2020 interval (igrf13syn's
+//    single-precision quirk is not copied); the SV equals the finite-difference rate of the main field.
+// 4. IGRF-14 loads with the same code; 1900-2015 equals IGRF-13; 2022 differs slightly.
+// 5. Malformed tables: DataError naming the file and the line. Bad arguments: ConfigError with value and range.
+// 6. field_ned_nT (the simulation's hot path) equals synth(itype 1).
+// 7. The real binary: stdin -> stdout, errors name the stdin line and give the documented exit codes.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "adcs/error.hpp"
+#include "adcs/geodesy.hpp"
+#include "adcs/igrf.hpp"
+#include "adcs/units.hpp"
+
+namespace {
+
+using adcs::IgrfField;
+using adcs::IgrfModel;
+
+const std::string igrf13_path = SUNSIM_SOURCE_DIR "/data/igrf13coeffs.txt";
+const std::string igrf14_path = SUNSIM_SOURCE_DIR "/data/igrf14coeffs.txt";
+const std::string vectors_path = SUNSIM_SOURCE_DIR "/tests/data/igrf13_reference_vectors.txt";
+
+struct RefCase {
+  int isv, itype;
+  double date, alt, colat, elong, x, y, z, f;
+};
+
+std::vector<RefCase> read_reference_vectors() {
+  std::ifstream in(vectors_path);
+  REQUIRE(in.good());
+  std::vector<RefCase> cases;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    RefCase c{};
+    ss >> c.isv >> c.date >> c.itype >> c.alt >> c.colat >> c.elong >> c.x >> c.y >> c.z >> c.f;
+    REQUIRE(!ss.fail());
+    cases.push_back(c);
+  }
+  return cases;
+}
+
+double max_abs_diff(const IgrfField& a, const IgrfField& b) {
+  return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z), std::abs(a.f - b.f)});
+}
+
+/// A spread of inputs (geodetic and geocentric) used by the property tests.
+struct Point {
+  int itype;
+  double alt, colat, elong;
+};
+const std::vector<Point> spread = {
+    {1, 0.0, 90.0, 0.0},     {1, 400.0, 45.0, 10.0},  {1, 700.0, 135.0, 250.0}, {1, 1500.0, 5.0, 300.0},
+    {1, -0.5, 170.0, 33.0},  {2, 6371.2, 60.0, 120.0}, {2, 6771.2, 100.0, 200.0}, {2, 12000.0, 20.0, 359.0},
+};
+
+/// A temporary file that deletes itself.
+struct TempFile {
+  std::filesystem::path path;
+  explicit TempFile(const std::string& tag, const std::string& text) {
+    std::random_device rd;
+    path = std::filesystem::temp_directory_path() /
+           ("sunsim_igrf_" + tag + "_" + std::to_string(rd()) + ".txt");
+    std::ofstream(path) << text;
+  }
+  ~TempFile() {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+};
+
+std::vector<std::string> read_lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  std::string s;
+  while (std::getline(in, s)) lines.push_back(s);
+  return lines;
+}
+
+std::string join(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l + "\n";
+  return s;
+}
+
+/// The DataError message of loading `text`, or "" if it loads.
+std::string load_error(const TempFile& f) {
+  try {
+    (void)IgrfModel::load(f.path.string());
+  } catch (const adcs::DataError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+int line_of(const std::vector<std::string>& lines, const std::string& prefix) {
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (lines[i].rfind(prefix, 0) == 0) return int(i) + 1;
+  return -1;
+}
+
+}  // namespace
+
+TEST_CASE("igrf: every official igrf13syn reference vector within 0.02 nT", "[igrf]") {
+  // Numbers: tests/data/igrf13_reference_vectors.txt, 212 main-field cases (109 geodetic, 103 geocentric, poles
+  // included) computed by the official igrf13syn (gfortran), see tests/data/README.md.
+  // Tolerance 0.02 nT per component and in F: igrf13syn keeps its coefficients and constants (6371.2 km,
+  // deg -> rad, WGS84 a^2, b^2) in single precision, which moves its results by up to ~0.01 nT from a
+  // double-precision port (shared/data/README.md).
+  const IgrfModel model = IgrfModel::load(igrf13_path);
+  const auto cases = read_reference_vectors();
+  REQUIRE(cases.size() == 212);
+  double max_dx = 0, max_dy = 0, max_dz = 0, max_df = 0, max_rel = 0;
+  for (const RefCase& c : cases) {
+    const IgrfField b = model.synth(c.isv == 1, c.date, c.itype, c.alt, c.colat, c.elong);
+    INFO("case " << c.date << " " << c.itype << " " << c.alt << " " << c.colat << " " << c.elong);
+    CHECK(std::abs(b.x - c.x) <= 0.02);
+    CHECK(std::abs(b.y - c.y) <= 0.02);
+    CHECK(std::abs(b.z - c.z) <= 0.02);
+    CHECK(std::abs(b.f - c.f) <= 0.02);
+    max_dx = std::max(max_dx, std::abs(b.x - c.x));
+    max_dy = std::max(max_dy, std::abs(b.y - c.y));
+    max_dz = std::max(max_dz, std::abs(b.z - c.z));
+    max_df = std::max(max_df, std::abs(b.f - c.f));
+    max_rel = std::max(max_rel, std::hypot(b.x - c.x, b.y - c.y, b.z - c.z) / c.f);
+  }
+  std::ostringstream report;
+  report << "igrf13syn reference vectors: " << cases.size() << " cases, max |dx| = " << max_dx
+         << " nT, max |dy| = " << max_dy << " nT, max |dz| = " << max_dz << " nT, max |dF| = " << max_df
+         << " nT, max |dB|/F = " << max_rel;
+  WARN(report.str());
+}
+
+TEST_CASE("igrf: table facts of IGRF-13 (epochs and range and degree per interval)", "[igrf]") {
+  // Numbers: the header of data/igrf13coeffs.txt (epochs 1900.0 .. 2020.0, SV "2020-25") and igrf13syn
+  // (refuses dates outside 1900.0 .. 2030.0, warns after 2025.0, nmx = 10 before 1995.0, 13 from it).
+  // Exact: these are table facts, no arithmetic.
+  const IgrfModel model = IgrfModel::load(igrf13_path);
+  CHECK(model.epochs().size() == 25);
+  CHECK(model.first_epoch() == 1900.0);
+  CHECK(model.last_epoch() == 2020.0);
+  CHECK(model.sv_end() == 2025.0);
+  CHECK(model.max_date() == 2030.0);
+  CHECK(model.max_degree() == 13);
+  CHECK(model.degree_at(1900.0) == 10);
+  CHECK(model.degree_at(1994.999) == 10);
+  CHECK(model.degree_at(1995.0) == 13);
+  CHECK(model.degree_at(2022.42) == 13);
+  CHECK(model.degree_at(2030.0) == 13);
+  CHECK_FALSE(model.in_extrapolation(2025.0));
+  CHECK(model.in_extrapolation(2025.001));
+  CHECK(model.source() == igrf13_path);
+}
+
+TEST_CASE("igrf: poles are finite and the limit of nearby colatitudes", "[igrf]") {
+  // Numbers: the field 1e-7 deg from each pole (on the same meridian) from synth itself, and the horizontal
+  // intensity sqrt(x^2+y^2) and z, which at a pole cannot depend on the longitude given.
+  // Tolerance 1e-3 nT: 1e-7 deg is 1.1 cm on the ground; the field changes by < 1e-3 nT over it (main-field
+  // gradients are below ~30 nT/km), plus rounding ~1e-9 nT. At colat 0/180 igrf13syn's y = ... / sin(colat)
+  // would be 0/0; the port carries P/sin(colat) by its own recurrence, which has the limit of the official
+  // branch, at both poles.
+  const IgrfModel model = IgrfModel::load(igrf13_path);
+  for (int itype : {1, 2}) {
+    for (double date : {1950.0, 2003.5, 2022.42}) {
+      for (double alt : {0.0, 500.0, 3000.0}) {
+        const double a = itype == 1 ? alt : 6371.2 + alt;
+        for (double pole : {0.0, 180.0}) {
+          const double near = pole == 0.0 ? 1e-7 : 180.0 - 1e-7;
+          double h0 = -1, z0 = 0;
+          for (double elong : {0.0, 37.0, 123.0, 270.0}) {
+            INFO("itype " << itype << " date " << date << " alt " << a << " colat " << pole << " elong " << elong);
+            const IgrfField b = model.synth(false, date, itype, a, pole, elong);
+            const IgrfField bn = model.synth(false, date, itype, a, near, elong);
+            REQUIRE(std::isfinite(b.x));
+            REQUIRE(std::isfinite(b.y));
+            REQUIRE(std::isfinite(b.z));
+            CHECK(b.f > 1000.0);
+            CHECK(std::abs(b.x - bn.x) < 1e-3);
+            CHECK(std::abs(b.y - bn.y) < 1e-3);
+            CHECK(std::abs(b.z - bn.z) < 1e-3);
+            const double h = std::hypot(b.x, b.y);
+            if (h0 < 0) {
+              h0 = h;
+              z0 = b.z;
+            }
+            CHECK(std::abs(h - h0) < 1e-6);
+            CHECK(std::abs(b.z - z0) < 1e-6);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("igrf: continuous at every epoch and 2019.999999 is not the 2015 field", "[igrf]") {
+  // Numbers: synth itself on either side of each epoch. Tolerance 1e-5 nT across 2e-9 yr: rates are below
+  // ~200 nT/yr (4e-7 nT over 2e-9 yr) and rounding of the coefficients is ~1e-10 nT.
+  // The quirk: igrf13syn picks the previous epoch's coefficients for about a minute before 2000 ... 2020
+  // (single-precision 0.2 in its interval index), e.g. 2019.999999 returns the 2015.0 field
+  // (shared/data/README.md). Here the date is compared exactly, so 2019.999999 is within 1e-3 nT of 2020.0
+  // (rates < 200 nT/yr x 1e-6 yr) and hundreds of nT away from 2015.0.
+  const IgrfModel model = IgrfModel::load(igrf13_path);
+  const auto& epochs = model.epochs();
+  for (std::size_t i = 1; i < epochs.size(); ++i) {
+    const double e = epochs[i];
+    for (const Point& p : spread) {
+      INFO("epoch " << e << " itype " << p.itype << " colat " << p.colat);
+      const IgrfField before = model.synth(false, e - 1e-9, p.itype, p.alt, p.colat, p.elong);
+      const IgrfField at = model.synth(false, e, p.itype, p.alt, p.colat, p.elong);
+      const IgrfField after = model.synth(false, e + 1e-9, p.itype, p.alt, p.colat, p.elong);
+      CHECK(max_abs_diff(before, at) < 1e-5);
+      CHECK(max_abs_diff(after, at) < 1e-5);
+    }
+  }
+  for (double e : {2000.0, 2005.0, 2010.0, 2015.0, 2020.0}) {
+    for (const Point& p : spread) {
+      INFO("epoch " << e << " itype " << p.itype << " colat " << p.colat);
+      const IgrfField just_before = model.synth(false, e - 1e-6, p.itype, p.alt, p.colat, p.elong);
+      const IgrfField at = model.synth(false, e, p.itype, p.alt, p.colat, p.elong);
+      const IgrfField previous = model.synth(false, e - 5.0, p.itype, p.alt, p.colat, p.elong);
+      CHECK(max_abs_diff(just_before, at) < 1e-3);
+      CHECK(max_abs_diff(just_before, previous) > 10.0);
+    }
+  }
+}
+
+TEST_CASE("igrf: SV equals the finite-difference rate of the main field", "[igrf]") {
+  // Numbers: central differences of synth(main) over +-0.25 yr inside one interval vs synth(sv). The field is
+  // linear in time within an interval [1, Eq. 2], so the difference is exact up to rounding: 5e4 nT x 1e-16 /
+  // 0.5 yr ~ 1e-11 nT/yr; tolerance 1e-6 nT/yr. Also: at the last epoch on, the SV is the table's SV column.
+  const IgrfModel model = IgrfModel::load(igrf13_path);
+  const double h = 0.25;
+  for (double date : {1902.6, 1957.3, 1993.0, 1997.5, 2003.7, 2017.2, 2022.42, 2027.0}) {
+    for (const Point& p : spread) {
+      INFO("date " << date << " itype " << p.itype << " colat " << p.colat);
+      const IgrfField sv = model.synth(true, date, p.itype, p.alt, p.colat, p.elong);
+      const IgrfField hi = model.synth(false, date + h, p.itype, p.alt, p.colat, p.elong);
+      const IgrfField lo = model.synth(false, date - h, p.itype, p.alt, p.colat, p.elong);
+      CHECK(std::abs((hi.x - lo.x) / (2 * h) - sv.x) < 1e-6);
+      CHECK(std::abs((hi.y - lo.y) / (2 * h) - sv.y) < 1e-6);
+      CHECK(std::abs((hi.z - lo.z) / (2 * h) - sv.z) < 1e-6);
+      CHECK(sv.f == Approx(std::sqrt(sv.x * sv.x + sv.y * sv.y + sv.z * sv.z)).epsilon(1e-15));
+      CHECK(sv.f > 1.0);
+    }
+  }
+  // The SV column of IGRF-13 is constant from 2020.0: the same SV at 2020.0 and 2030.0.
+  const IgrfField a = model.synth(true, 2020.0, 2, 6371.2, 30.0, 40.0);
+  const IgrfField b = model.synth(true, 2030.0, 2, 6371.2, 30.0, 40.0);
+  CHECK(max_abs_diff(a, b) == 0.0);
+}
+
+TEST_CASE("igrf: IGRF-14 loads with the same code and agrees with IGRF-13 up to 2015", "[igrf]") {
+  // Numbers: data/igrf14coeffs.txt (IGRF-14 re-laid in the IGRF-13 layout, data/README.md): epochs 1900..2025,
+  // SV "2025-30"; its 1900..2015 columns are IGRF-13's, so the same code gives bit-identical results up to
+  // 2015.0 (exact comparison). After 2015 the 2020 DGRF (IGRF-14) replaces the 2020 IGRF (IGRF-13): the fields
+  // differ by a few nT to some tens of nT (bounds 0.05 .. 300 nT, loose on purpose).
+  const IgrfModel m13 = IgrfModel::load(igrf13_path);
+  const IgrfModel m14 = IgrfModel::load(igrf14_path);
+  CHECK(m14.first_epoch() == 1900.0);
+  CHECK(m14.last_epoch() == 2025.0);
+  CHECK(m14.epochs().size() == 26);
+  CHECK(m14.sv_end() == 2030.0);
+  CHECK(m14.max_date() == 2035.0);
+  CHECK(m14.max_degree() == 13);
+  for (double date : {1900.0, 1933.3, 1994.99, 1995.0, 2001.1, 2012.7, 2015.0}) {
+    for (const Point& p : spread) {
+      INFO("date " << date << " itype " << p.itype << " colat " << p.colat);
+      const IgrfField a = m13.synth(false, date, p.itype, p.alt, p.colat, p.elong);
+      const IgrfField b = m14.synth(false, date, p.itype, p.alt, p.colat, p.elong);
+      CHECK(a.x == b.x);
+      CHECK(a.y == b.y);
+      CHECK(a.z == b.z);
+    }
+  }
+  double max_diff_2022 = 0;
+  for (const Point& p : spread) {
+    const IgrfField a = m13.synth(false, 2022.0, p.itype, p.alt, p.colat, p.elong);
+    const IgrfField b = m14.synth(false, 2022.0, p.itype, p.alt, p.colat, p.elong);
+    const double d = std::hypot(a.x - b.x, a.y - b.y, a.z - b.z);
+    INFO("itype " << p.itype << " colat " << p.colat << " |dB| " << d);
+    CHECK(d > 0.05);
+    CHECK(d < 300.0);
+    max_diff_2022 = std::max(max_diff_2022, d);
+  }
+  WARN("IGRF-14 vs IGRF-13 at 2022.0 over the test points: max |dB| = " << max_diff_2022 << " nT");
+}
+
+TEST_CASE("igrf: field_ned_nT equals synth(itype 1)", "[igrf]") {
+  // Numbers: synth(false, year, 1, h/1000, 90 - lat_deg, lon_deg) on a grid of points and dates.
+  // Tolerance 1e-9 nT: the two differ only by the rounding of the colatitude (1e-16 rad x 1e5 nT/rad).
+  const IgrfModel model = IgrfModel::load(igrf13_path);
+  using adcs::units::deg;
+  for (double year : {1931.2, 1999.0, 2022.42, 2026.5}) {
+    for (double lat_deg : {-90.0, -63.0, -10.0, 0.0, 25.0, 89.9, 90.0}) {
+      for (double lon_deg : {-170.0, -45.0, 0.0, 100.0, 179.0}) {
+        for (double h : {-100.0, 0.0, 550e3, 3000e3}) {
+          adcs::Geodetic g;
+          g.lat = lat_deg * deg;
+          g.lon = lon_deg * deg;
+          g.h = h;
+          const adcs::Vec3 b = model.field_ned_nT(year, g);
+          const IgrfField s = model.synth(false, year, 1, h / 1000.0, 90.0 - lat_deg, lon_deg);
+          INFO("year " << year << " lat " << lat_deg << " lon " << lon_deg << " h " << h);
+          CHECK(std::abs(b.x() - s.x) < 1e-9);
+          CHECK(std::abs(b.y() - s.y) < 1e-9);
+          CHECK(std::abs(b.z() - s.z) < 1e-9);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("igrf: synth validates its arguments (ConfigError naming value and range)", "[igrf]") {
+  // Numbers: igrf13syn's date range 1900.0 .. 2030.0, itype 1/2, colat 0..180. Exact messages' parts.
+  const IgrfModel model = IgrfModel::load(igrf13_path);
+  auto message = [&](double date, int itype, double alt, double colat, double elong) -> std::string {
+    try {
+      (void)model.synth(false, date, itype, alt, colat, elong);
+    } catch (const adcs::ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string m1 = message(1899.5, 1, 0, 45, 0);
+  CHECK_THAT(m1, Catch::Contains("date 1899.5") && Catch::Contains("1900.0–2030.0") &&
+                     Catch::Contains("igrf13coeffs.txt"));
+  CHECK_THAT(message(2030.001, 1, 0, 45, 0), Catch::Contains("date 2030.001"));
+  CHECK_THAT(message(std::nan(""), 1, 0, 45, 0), Catch::Contains("date nan"));
+  CHECK_THAT(message(2022, 3, 0, 45, 0), Catch::Contains("itype 3"));
+  CHECK_THAT(message(2022, 1, 0, -0.1, 0), Catch::Contains("colat_deg -0.1") && Catch::Contains("[0, 180]"));
+  CHECK_THAT(message(2022, 1, 0, 180.5, 0), Catch::Contains("colat_deg 180.5"));
+  CHECK_THAT(message(2022, 1, std::nan(""), 45, 0), Catch::Contains("alt_km nan"));
+  CHECK_THAT(message(2022, 2, 0.0, 45, 0), Catch::Contains("alt_km 0") && Catch::Contains("> 0"));
+  CHECK_THAT(message(2022, 1, -7000.0, 45, 0), Catch::Contains("alt_km -7000"));
+  CHECK_THAT(message(2022, 1, 0, 45, INFINITY), Catch::Contains("elong_deg inf"));
+  // Accepted: the ends of the range, any longitude (wrapped by the trigonometry).
+  CHECK(message(1900.0, 1, 0, 45, 0).empty());
+  CHECK(message(2030.0, 2, 6371.2, 0, 0).empty());
+  const IgrfField a = model.synth(false, 2022.5, 1, 400, 45, 10);
+  const IgrfField b = model.synth(false, 2022.5, 1, 400, 45, 10 + 720);
+  const IgrfField c = model.synth(false, 2022.5, 1, 400, 45, 10 - 360);
+  CHECK(max_abs_diff(a, b) < 1e-8);
+  CHECK(max_abs_diff(a, c) < 1e-8);
+}
+
+TEST_CASE("igrf: malformed tables give DataError naming the file and the line", "[igrf]") {
+  // Numbers: data/igrf13coeffs.txt with one defect each; the line numbers are those of the defect.
+  const auto good = read_lines(igrf13_path);
+  const int header = line_of(good, "g/h n m");
+  const int row_g21 = line_of(good, "g  2  1");
+  const int row_g32 = line_of(good, "g  3  2");
+  REQUIRE(header == 4);
+  REQUIRE(row_g21 > header);
+
+  SECTION("missing file") {
+    const std::string path = "/nonexistent/dir/igrf_missing_table.txt";
+    std::string msg;
+    try {
+      (void)IgrfModel::load(path);
+    } catch (const adcs::DataError& e) {
+      msg = e.what();
+    }
+    CHECK_THAT(msg, Catch::Contains(path));
+  }
+  SECTION("truncated row") {
+    auto lines = good;
+    lines[row_g21 - 1] = lines[row_g21 - 1].substr(0, lines[row_g21 - 1].size() / 2);
+    const TempFile f("truncated", join(lines));
+    CHECK_THAT(load_error(f), Catch::Contains(f.path.string() + ":" + std::to_string(row_g21) + ":") &&
+                                  Catch::Contains("truncated row"));
+  }
+  SECTION("non-numeric token") {
+    auto lines = good;
+    lines[row_g21 - 1].replace(lines[row_g21 - 1].find(" 2905 "), 6, " 29x5 ");  // g 2 1 at 1900.0
+    const TempFile f("nonnumeric", join(lines));
+    CHECK_THAT(load_error(f), Catch::Contains(f.path.string() + ":" + std::to_string(row_g21) + ":") &&
+                                  Catch::Contains("'29x5'") && Catch::Contains("epoch 1900.0"));
+  }
+  SECTION("duplicate (n, m)") {
+    auto lines = good;
+    lines.insert(lines.begin() + row_g32, lines[row_g21 - 1]);  // a second g 2 1 after g 3 2
+    const TempFile f("duplicate", join(lines));
+    CHECK_THAT(load_error(f), Catch::Contains(f.path.string() + ":" + std::to_string(row_g32 + 1) + ":") &&
+                                  Catch::Contains("duplicate coefficient g 2 1") &&
+                                  Catch::Contains("first at line " + std::to_string(row_g21)));
+  }
+  SECTION("missing (n, m)") {
+    auto lines = good;
+    lines.erase(lines.begin() + (row_g32 - 1));
+    const TempFile f("missing", join(lines));
+    CHECK_THAT(load_error(f), Catch::Contains(f.path.string() + ":" + std::to_string(good.size() - 1) + ":") &&
+                                  Catch::Contains("coefficient g 3 2"));
+  }
+  SECTION("no header") {
+    auto lines = good;
+    lines.erase(lines.begin() + (header - 1));
+    const TempFile f("noheader", join(lines));
+    CHECK_THAT(load_error(f), Catch::Contains(f.path.string() + ":" + std::to_string(header) + ":") &&
+                                  Catch::Contains("before the header"));
+  }
+  SECTION("empty file") {
+    const TempFile f("empty", "");
+    CHECK_THAT(load_error(f), Catch::Contains(f.path.string() + ":0:") && Catch::Contains("without a header"));
+  }
+  SECTION("SV label that does not start at the last epoch") {
+    auto lines = good;
+    lines[header - 1].replace(lines[header - 1].find("2020-25"), 7, "2015-20");
+    const TempFile f("svlabel", join(lines));
+    CHECK_THAT(load_error(f), Catch::Contains(f.path.string() + ":" + std::to_string(header) + ":") &&
+                                  Catch::Contains("2015-20"));
+  }
+  SECTION("the unmodified copy loads") {
+    const TempFile f("good", join(good));
+    CHECK(load_error(f).empty());
+  }
+}
+
+namespace {
+struct Run {
+  int status;
+  std::string output;  // stdout and stderr
+};
+
+Run run_binary(const std::string& args, const std::string& stdin_text) {
+  const TempFile input("stdin", stdin_text);
+  const std::string cmd = "\"" SUNSIM_BINARY "\" " + args + " < \"" + input.path.string() + "\" 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
+  const int status = pclose(pipe);
+  return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string line_17g(const IgrfField& b) {
+  std::string s;
+  for (double v : {b.x, b.y, b.z, b.f}) {
+    char buf[40];
+    const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
+    if (!s.empty()) s += ' ';
+    s.append(buf, res.ptr);
+  }
+  return s + "\n";
+}
+}  // namespace
+
+TEST_CASE("igrf: the sunsim igrf calculator (real binary)", "[igrf]") {
+  // Numbers: IgrfModel::synth on the same inputs, printed with 17 significant digits: the calculator must
+  // print exactly the same text. Exit codes from apps/sunsim/commands.hpp (3 config/input value, 4 data/stdin).
+  REQUIRE(std::filesystem::exists(SUNSIM_BINARY));
+  const IgrfModel m13 = IgrfModel::load(igrf13_path);
+  const IgrfModel m14 = IgrfModel::load(igrf14_path);
+  const std::string input = "# date itype alt colat elong\n\n2022.5 1 400 45 10\n  2000 2 6771.2 90 -30\n";
+  const std::string expect13 =
+      line_17g(m13.synth(false, 2022.5, 1, 400, 45, 10)) + line_17g(m13.synth(false, 2000, 2, 6771.2, 90, -30));
+  SECTION("main field") {
+    const Run r = run_binary("igrf", input);
+    CHECK(r.status == 0);
+    CHECK(r.output == expect13);
+  }
+  SECTION("--coeffs gives the same as the default") {
+    const Run r = run_binary("igrf --coeffs \"" + igrf13_path + "\"", input);
+    CHECK(r.status == 0);
+    CHECK(r.output == expect13);
+  }
+  SECTION("--sv") {
+    const Run r = run_binary("igrf --sv", input);
+    CHECK(r.status == 0);
+    CHECK(r.output ==
+          line_17g(m13.synth(true, 2022.5, 1, 400, 45, 10)) + line_17g(m13.synth(true, 2000, 2, 6771.2, 90, -30)));
+  }
+  SECTION("--model igrf14") {
+    const Run r = run_binary("igrf --model igrf14", input);
+    CHECK(r.status == 0);
+    CHECK(r.output == line_17g(m14.synth(false, 2022.5, 1, 400, 45, 10)) +
+                          line_17g(m14.synth(false, 2000, 2, 6771.2, 90, -30)));
+  }
+  SECTION("malformed line: exit 4 naming the line") {
+    const Run r = run_binary("igrf", "2022.5 1 400 45 10\n# comment\n2022.5 1 400 45\n");
+    CHECK(r.status == 4);
+    CHECK_THAT(r.output, Catch::Contains("stdin line 3") && Catch::Contains("expected 5 numbers"));
+  }
+  SECTION("trailing junk: exit 4") {
+    const Run r = run_binary("igrf", "2022.5 1 400 45 10x\n");
+    CHECK(r.status == 4);
+    CHECK_THAT(r.output, Catch::Contains("stdin line 1"));
+  }
+  SECTION("out-of-range value: exit 3 naming the line") {
+    const Run r = run_binary("igrf", "2022.5 1 400 45 10\n1850 1 400 45 10\n");
+    CHECK(r.status == 3);
+    CHECK_THAT(r.output, Catch::Contains("stdin line 2") && Catch::Contains("date 1850"));
+  }
+  SECTION("extrapolation: one warning for several dates") {
+    const Run r = run_binary("igrf", "2026 1 400 45 10\n2027 1 400 45 10\n");
+    CHECK(r.status == 0);
+    std::size_t count = 0;
+    for (std::size_t pos = r.output.find("warning"); pos != std::string::npos;
+         pos = r.output.find("warning", pos + 1))
+      ++count;
+    CHECK(count == 1);
+  }
+  SECTION("missing table: exit 4") {
+    const Run r = run_binary("igrf --coeffs /nonexistent/table.txt", "2022.5 1 400 45 10\n");
+    CHECK(r.status == 4);
+    CHECK_THAT(r.output, Catch::Contains("/nonexistent/table.txt"));
+  }
+}

@@ -32,7 +32,7 @@ SunPointingController::SunPointingController(const ControllerParams& c, const Wh
   m_.validate();
 }
 
-Commands SunPointingController::step(const SensorReadings& y) const {
+Commands SunPointingController::compute(const SensorReadings& y) const {
   Commands out;
   // Pointing error as a rotation vector: the axis x_hat x s_b turns +X toward the Sun.
   const Vec3 c = Vec3::UnitX().cross(y.s_b);

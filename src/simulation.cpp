@@ -94,7 +94,8 @@ void check_scenario(const Scenario& sc) {
 
 Vec3 sun_direction(const Scenario& sc) { return sun_vector(utc_to_jd(sc.epoch_utc)).s_i; }
 
-Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt) {
+Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt,
+                       AttitudeController* fsw) {
   const auto wall0 = std::chrono::steady_clock::now();
   check_scenario(sc);
   sc.wheels.validate();
@@ -102,7 +103,8 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
   const TwoBodyOrbit orbit(sc.orbit);
   const JulianDate jd0 = utc_to_jd(sc.epoch_utc);
   const Vec3 s_i = sun_direction(sc);
-  const SunPointingController ctrl(sc.controller, sc.wheels, sc.mtq);
+  SunPointingController default_fsw(sc.controller, sc.wheels, sc.mtq);
+  AttitudeController& ctrl = fsw ? *fsw : default_fsw;
   Plant plant{BodyParams(sc.J_b, sc.wheels.J_rw), HeldInputs{}};
   const WheelParams& wp = sc.wheels;
 
@@ -148,7 +150,10 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
     const Vec3 Omega(x[7], x[8], x[9]);
     const SensorReadings y = ideal_sensors(D_b_i, s_i, env.b_i, w, Omega);
     // 3. flight software, held to the next sample
-    const Commands cmd = ctrl.step(y);
+    Commands cmd = ctrl.step(y);
+    // the actuators' own limits, whatever the software asked for
+    cmd.tau_rw_b = speed_limit_wheel_torque(wp, clip_wheel_torque(wp, cmd.tau_rw_b), Omega);
+    cmd.m_mtq_b = cmd.m_mtq_b.cwiseMax(-sc.mtq.m_max).cwiseMin(sc.mtq.m_max);
     plant.u.tau_rw_b = cmd.tau_rw_b;
     plant.u.m_mtq_b = cmd.m_mtq_b;
     plant.u.b_i = env.b_i;

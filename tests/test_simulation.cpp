@@ -110,3 +110,26 @@ TEST_CASE("RK4 and CVODE give the same run", "[simulation][integrator]") {
   CHECK(dp < units::deg_to_rad(1e-6));
   CHECK(dw < 1e-4);
 }
+
+TEST_CASE("the plant enforces the actuator limits for any flight software", "[simulation][actuators]") {
+  // A deliberately bad controller: full torque one way on every wheel, far too much dipole.
+  struct Greedy final : AttitudeController {
+    Commands step(const SensorReadings&) override {
+      Commands c{};
+      c.tau_rw_b = Vec3(1.0, -1.0, 1.0);
+      c.m_mtq_b = Vec3(100, -100, 100);
+      c.tau_mtq_b = Vec3::Zero();
+      c.u_b = Vec3::Zero();
+      c.point_err = 0;
+      return c;
+    }
+  } greedy;
+  const Scenario sc = scenario("case4000", {"duration_s=300"});  // 0.075 N m reaches 4000 RPM in 112 s
+  Collect c;
+  const Summary s = run_simulation(sc, igrf(), c, {}, &greedy);
+  CHECK(s.max_wheel_torque <= sc.wheels.tau_max * (1 + 1e-12));
+  CHECK(s.max_dipole == sc.mtq.m_max);
+  CHECK(s.max_wheel_speed == Approx(sc.wheels.Omega_max).epsilon(1e-12));
+  CHECK(s.max_speed_overshoot <= 1e-9 * sc.wheels.Omega_max);
+  CHECK(s.wheel_saturated_time > 100);
+}

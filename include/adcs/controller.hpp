@@ -40,11 +40,21 @@ struct Commands {
 /// Pointing error angle between +X and s_b (rad), accurate at 0 and pi.
 double pointing_error(const Vec3& s_b);
 
-class SunPointingController {
+/// The flight software's interface: one call per control sample, readings in, commands out (held until the next
+/// sample). Implement it to fly another law through run_simulation(); the plant enforces the actuator limits
+/// (wheel torque and speed, coil dipole) whatever a controller commands.
+class AttitudeController {
+ public:
+  virtual ~AttitudeController() = default;
+  virtual Commands step(const SensorReadings& y) = 0;
+};
+
+class SunPointingController final : public AttitudeController {
  public:
   SunPointingController(const ControllerParams& c, const WheelParams& w, const MtqParams& m);
-  /// One control sample: readings in, commands out (held until the next sample).
-  Commands step(const SensorReadings& y) const;
+  Commands step(const SensorReadings& y) override { return compute(y); }
+  /// The law itself: a pure function of the readings (the law keeps no memory).
+  Commands compute(const SensorReadings& y) const;
   const ControllerParams& params() const { return c_; }
 
  private:

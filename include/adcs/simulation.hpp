@@ -107,7 +107,10 @@ struct Interrupted : std::runtime_error {
 Vec3 sun_direction(const Scenario& sc);
 
 /// Runs the scenario; samples go to `sink` every output_dt (t = 0 included, t = duration included).
+/// `fsw` is the flight software; null flies the scenario's SunPointingController. Whatever it commands, the
+/// plant clips the wheel torque to +-tau_max, holds a wheel at its speed limit and clips each coil to +-m_max.
 /// Throws NumericalError (with t and the reason) on integrator failure, NaN or quaternion-norm drift.
-Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt = {});
+Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt = {},
+                       AttitudeController* fsw = nullptr);
 
 }  // namespace adcs

@@ -109,7 +109,7 @@ class ObjectReader {
     return v;
   }
 
-  Mat3 mat3(const std::string& k, const std::string& allowed) {
+  Mat3 mat3(const std::string& k, double bound, const std::string& allowed) {
     known_.insert(k);
     if (!j_.contains(k)) missing(k, "a 3x3 array of numbers, " + allowed);
     const json& x = j_.at(k);
@@ -123,7 +123,7 @@ class ObjectReader {
         const std::string kp = key_path(k) + "[" + std::to_string(r) + "][" + std::to_string(c) + "]";
         if (!e.is_number()) fail(kp, e, "must be a number");
         M(r, c) = e.get<double>();
-        if (!std::isfinite(M(r, c))) fail(kp, e, "must be finite");
+        if (!(std::fabs(M(r, c)) <= bound)) fail(kp, e, "must be finite, " + allowed);
       }
     }
     out_[k] = x;
@@ -198,11 +198,65 @@ class ObjectReader {
   static inline const json empty_ = json::object();
 };
 
+constexpr int max_json_depth = 16;  // the config nests 3 levels; deeper is a mistake (and would recurse)
+
+/// json::parse, refusing what a JSON parser would otherwise accept silently: a key given twice in one object
+/// (one of the two values would be dropped) and nesting deeper than max_json_depth (ConfigError naming `origin`
+/// and the key path). A syntax error or a number beyond a double's range throws json::exception.
+json parse_strict(const std::string& text, const std::string& origin) {
+  struct Level {
+    std::string path;  // key path of this object or array
+    std::set<std::string> keys;
+    std::string key;   // the last key read (objects)
+  };
+  std::vector<Level> open;
+  const json::parser_callback_t check = [&](int, json::parse_event_t ev, json& parsed) {
+    switch (ev) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start: {
+        std::string path;
+        if (!open.empty()) {
+          const Level& up = open.back();
+          path = up.key.empty() ? up.path + "[]" : (up.path.empty() ? up.key : up.path + "." + up.key);
+        }
+        if (open.size() >= std::size_t(max_json_depth))
+          throw ConfigError(origin + ": " + (path.empty() ? "the config" : path) + ": nested deeper than " +
+                            std::to_string(max_json_depth) + " levels");
+        open.push_back(Level{path, {}, {}});
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!open.empty()) open.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        Level& l = open.back();
+        l.key = parsed.get<std::string>();
+        if (!l.keys.insert(l.key).second)
+          throw ConfigError(origin + ": " + (l.path.empty() ? l.key : l.path + "." + l.key) +
+                            ": duplicate key (given twice in the same object; give it once)");
+        break;
+      }
+      case json::parse_event_t::value:
+        break;
+    }
+    return true;
+  };
+  return json::parse(text, check);
+}
+
+/// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+std::string json_reason(const json::exception& e) {
+  const std::string w = e.what();
+  const auto close = w.find("] ");
+  return w.rfind("[json.exception.", 0) == 0 && close != std::string::npos ? w.substr(close + 2) : w;
+}
+
 json parse_json(const std::string& text, const std::string& origin) {
   try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw ConfigError(origin + ": not valid JSON: " + e.what());
+    return parse_strict(text, origin);
+  } catch (const json::exception& e) {
+    throw ConfigError(origin + ": not valid JSON: " + json_reason(e));
   }
 }
 
@@ -213,9 +267,16 @@ void apply_override(json& root, const std::string& assignment) {
   const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   json value;
   try {
-    value = json::parse(text);
-  } catch (const json::parse_error&) {
+    value = parse_strict(text, "--set \"" + assignment + "\"");
+  } catch (const json::out_of_range& e) {
+    throw ConfigError("--set \"" + assignment + "\": " + json_reason(e));
+  } catch (const json::exception&) {
     value = text;  // a bare word is a string
+    try {
+      (void)value.dump();
+    } catch (const json::exception&) {
+      throw ConfigError("--set \"" + assignment + "\": the value is not valid UTF-8 text");
+    }
   }
   json* node = &root;
   std::size_t start = 0;
@@ -268,10 +329,18 @@ RunConfig parse_run_config(const std::string& text, const std::string& origin,
     std::string stem = origin;
     if (auto s = stem.find_last_of('/'); s != std::string::npos) stem = stem.substr(s + 1);
     if (auto d = stem.rfind(".json"); d != std::string::npos && d + 5 == stem.size()) stem = stem.substr(0, d);
-    if (stem.empty() || stem == "-") stem = "run";
+    if (stem.empty() || stem == "-" || stem == "<stdin>") stem = "run";  // `sunsim run --config -`
+    const bool named = top.has("name");
     sc.name = top.string("name", stem);
-    if (sc.name.empty() || sc.name.find_first_of("/\\") != std::string::npos || sc.name[0] == '.')
-      ObjectReader::fail("name", json(sc.name), "must be a plain file name (no '/', not starting with '.')");
+    // The outputs are <output_dir>/<name>.csv ...: a portable file name (POSIX portable character set).
+    const bool portable = !sc.name.empty() && sc.name.size() <= 100 && sc.name[0] != '.' && sc.name[0] != '-' &&
+                          sc.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                    "0123456789._-") == std::string::npos;
+    if (!portable)
+      throw ConfigError("name: \"" + (sc.name.size() > 60 ? sc.name.substr(0, 57) + "..." : sc.name) + "\"" +
+                        (named ? "" : " (taken from the file name)") +
+                        " is not allowed; must be 1 to 100 of A-Z a-z 0-9 . _ - (a portable file name), not "
+                        "starting with '.' or '-'" + (named ? "" : "; set \"name\" in the config"));
     const std::string epoch = top.string("epoch_utc", nullptr);
     try {
       sc.epoch_utc = parse_utc(epoch);
@@ -283,6 +352,7 @@ RunConfig parse_run_config(const std::string& text, const std::string& origin,
     sc.control_dt = 1.0 / rate;
     sc.output_dt = top.number("output_interval_s", 0, 86400, "seconds in (0, 86400], a whole multiple of the control period", 1.0, true);
     rc.output_dir = top.string("output_dir", std::string("out"));
+    if (rc.output_dir.empty()) ObjectReader::fail("output_dir", json(""), "must name a folder (default \"out\")");
 
     {
       ObjectReader o = top.object("orbit");
@@ -319,7 +389,7 @@ RunConfig parse_run_config(const std::string& text, const std::string& origin,
     }
     {
       ObjectReader o = top.object("spacecraft");
-      sc.J_b = o.mat3("inertia_kg_m2", "kg m^2, symmetric positive definite");
+      sc.J_b = o.mat3("inertia_kg_m2", 1e9, "kg m^2, symmetric positive definite, each |element| <= 1e9");
       check_inertia(sc.J_b, "spacecraft.inertia_kg_m2");
       o.finish();
     }
@@ -365,11 +435,14 @@ RunConfig parse_run_config(const std::string& text, const std::string& origin,
       ObjectReader o = top.object("integrator", true);
       IntegratorSettings& is = sc.integrator;
       is.method = integrator_method_from_string(
-          o.string("method", std::string("arkode_erk"), {"cvode_adams", "cvode_bdf", "arkode_erk", "rk4"}));
+          o.string("method", std::string("rk4"), {"cvode_adams", "cvode_bdf", "arkode_erk", "arkode_rk4", "rk4"}));
       is.rtol = o.number("rtol", 1e-15, 1e-2, "in [1e-15, 1e-2]", 1e-10);
       is.atol = o.number("atol", 0, 1, "in (0, 1]", 1e-12, true);
       is.rk4_step = o.number("rk4_step_s", 0, 10, "seconds in (0, 10]", 0.1, true);
-      is.max_steps = static_cast<long>(o.number("max_steps", 10, 1e9, "an integer in [10, 1e9]", 100000));
+      const double max_steps = o.number("max_steps", 10, 1e9, "an integer in [10, 1e9]", 100000);
+      if (max_steps != std::floor(max_steps))
+        ObjectReader::fail("integrator.max_steps", json(max_steps), "an integer in [10, 1e9]");
+      is.max_steps = static_cast<long>(max_steps);
       o.finish();
     }
     top.finish();
@@ -383,6 +456,9 @@ RunConfig parse_run_config(const std::string& text, const std::string& origin,
                       " is not allowed; must be a whole multiple (>= 1) of the control period " +
                       show_num(sc.control_dt) + " s (1 / control_rate_hz)");
   const double steps = sc.duration / sc.control_dt;
+  if (steps < 1 - 1e-9)
+    throw ConfigError(origin + ": duration_s: " + show_num(sc.duration) +
+                      " is not allowed; must be at least one control period " + show_num(sc.control_dt) + " s");
   if (std::fabs(steps - std::round(steps)) > 1e-6)
     throw ConfigError(origin + ": duration_s: " + show_num(sc.duration) +
                       " is not allowed; must be a whole multiple of the control period " + show_num(sc.control_dt) + " s");

@@ -16,8 +16,10 @@ namespace adcs {
 Mat3 dcm_pef_from_teme(double gmst) { return rot3(gmst); }  // [1], [2]: the same matrix
 
 Mat3 dcm_ned_from_ecef(double lat, double lon) {
-  const double sl = std::sin(lat), cl = std::cos(lat);
-  const double so = std::sin(lon), co = std::cos(lon);
+  return dcm_ned_from_ecef(std::sin(lat), std::cos(lat), std::sin(lon), std::cos(lon));
+}
+
+Mat3 dcm_ned_from_ecef(double sl, double cl, double so, double co) {
   Mat3 D_n_e;
   D_n_e << -sl * co, -sl * so, cl,  // north: d(up)/d(lat), tangent to the meridian
       -so, co, 0.0,                 // east: d(up)/d(lon) / cos(lat), tangent to the parallel

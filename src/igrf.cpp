@@ -29,6 +29,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -134,9 +135,19 @@ int column_degree(const std::vector<double>& col_g, const std::vector<double>& c
 }  // namespace
 
 IgrfModel IgrfModel::load(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError("igrf: cannot open coefficient table '" + path + "'");
+  std::string table;
+  try {
+    table.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::exception& e) {  // libstdc++ throws from underflow, e.g. on a folder
+    throw DataError("igrf: cannot read coefficient table '" + path + "': " + e.what());
+  }
+  if (in.bad()) throw DataError("igrf: cannot read coefficient table '" + path + "'");
+  return parse(table, path);
+}
 
+IgrfModel IgrfModel::parse(const std::string& table, const std::string& path) {
   IgrfModel model;
   model.source_ = path;
   const std::string layout = "'g/h n m <epoch> ... <epoch> <SV label YYYY-YY>'";
@@ -149,7 +160,10 @@ IgrfModel IgrfModel::load(const std::string& path) {
 
   std::string text;
   long line = 0;
-  while (std::getline(in, text)) {
+  for (std::size_t pos = 0; pos < table.size();) {  // the lines of std::getline
+    const std::size_t eol = table.find('\n', pos);
+    text.assign(table, pos, eol == std::string::npos ? std::string::npos : eol - pos);
+    pos = eol == std::string::npos ? table.size() : eol + 1;
     ++line;
     const auto tok = split_ws(text);
     if (tok.empty() || tok[0].front() == '#') continue;
@@ -163,6 +177,8 @@ IgrfModel IgrfModel::load(const std::string& path) {
         if (!parse_number(tok[i], e))
           fail(path, line, "header column " + std::to_string(i + 1) + ": epoch '" + std::string(tok[i]) +
                                "' is not a number (layout " + layout + ")");
+        if (model.epochs_.size() == std::size_t(max_epochs))
+          fail(path, line, "more than " + std::to_string(max_epochs) + " epochs in the header");
         if (!model.epochs_.empty() && !(e > model.epochs_.back()))
           fail(path, line, "epoch " + fmt_year(e) + " does not follow " + fmt_year(model.epochs_.back()));
         model.epochs_.push_back(e);
@@ -221,7 +237,6 @@ IgrfModel IgrfModel::load(const std::string& path) {
     }
     nmax = std::max(nmax, n);
   }
-  if (in.bad()) fail(path, line, "read error");
   if (!have_header) fail(path, line, "end of file without a header line " + layout + " (wrong layout)");
   if (nmax == 0) fail(path, line, "end of file without coefficient rows");
   for (int n = 1; n <= nmax; ++n)
@@ -398,10 +413,15 @@ IgrfField IgrfModel::synth(bool sv, double date, int itype, double alt_km, doubl
 }
 
 Vec3 IgrfModel::field_ned_nT(double year_dec, const Geodetic& p) const {
+  return field_ned_nT(year_dec, std::sin(p.lat), std::cos(p.lat), std::sin(p.lon), std::cos(p.lon), p.h);
+}
+
+Vec3 IgrfModel::field_ned_nT(double year_dec, double sin_lat, double cos_lat, double sin_lon, double cos_lon,
+                             double h_m) const {
   const std::size_t iv = interval_at(year_dec);
   // colatitude = pi/2 - lat: sin(colat) = cos(lat), cos(colat) = sin(lat)
-  const IgrfField b = eval_geodetic<false>(iv, year_dec - epochs_[iv], units::m_to_km(p.h), std::cos(p.lat),
-                                           std::sin(p.lat), std::cos(p.lon), std::sin(p.lon));
+  const IgrfField b =
+      eval_geodetic<false>(iv, year_dec - epochs_[iv], units::m_to_km(h_m), cos_lat, sin_lat, cos_lon, sin_lon);
   return Vec3(b.x, b.y, b.z);
 }
 

@@ -23,9 +23,10 @@ IntegratorMethod integrator_method_from_string(const std::string& s) {
   if (s == "cvode_adams") return IntegratorMethod::cvode_adams;
   if (s == "cvode_bdf") return IntegratorMethod::cvode_bdf;
   if (s == "arkode_erk") return IntegratorMethod::arkode_erk;
+  if (s == "arkode_rk4") return IntegratorMethod::arkode_rk4;
   if (s == "rk4") return IntegratorMethod::rk4;
   throw ConfigError("integrator.method: \"" + s +
-                    "\" is not allowed; one of \"cvode_adams\", \"cvode_bdf\", \"arkode_erk\", \"rk4\"");
+                    "\" is not allowed; one of \"cvode_adams\", \"cvode_bdf\", \"arkode_erk\", \"arkode_rk4\", \"rk4\"");
 }
 
 std::string to_string(IntegratorMethod m) {
@@ -33,6 +34,7 @@ std::string to_string(IntegratorMethod m) {
     case IntegratorMethod::cvode_adams: return "cvode_adams";
     case IntegratorMethod::cvode_bdf: return "cvode_bdf";
     case IntegratorMethod::arkode_erk: return "arkode_erk";
+    case IntegratorMethod::arkode_rk4: return "arkode_rk4";
     case IntegratorMethod::rk4: return "rk4";
   }
   return "?";
@@ -153,19 +155,34 @@ class CvodeIntegrator final : public Integrator {
 };
 
 // ---- ARKODE explicit Runge-Kutta ----------------------------------------------------------------------------
+// Adaptive Dormand-Prince 5(4), or the classical RK4 tableau at a fixed step (arkode_rk4) [2].
 class ErkIntegrator final : public Integrator {
  public:
-  ErkIntegrator(const IntegratorSettings& s, int n, RhsFunction f, void* user) : n_(n), cb_{f, user} {
+  ErkIntegrator(const IntegratorSettings& s, int n, RhsFunction f, void* user)
+      : n_(n), cb_{f, user}, fixed_(s.method == IntegratorMethod::arkode_rk4), h_max_(s.rk4_step) {
     if (SUNContext_Create(nullptr, &ctx_) != 0) throw NumericalError("ARKODE: cannot create a SUNDIALS context");
     y_ = N_VNew_Serial(n_, ctx_);
     N_VConst(0.0, y_);
+    N_VEnableFusedOps_Serial(y_, SUNTRUE);  // one fused linear combination per stage instead of a chain of axpys
     mem_ = ERKStepCreate(sundials_rhs, 0.0, y_, ctx_);
     if (!mem_) throw NumericalError("ARKODE: cannot allocate ERKStep");
     check(ERKStepSetUserData(mem_, &cb_), "ERKStepSetUserData");
     check(ERKStepSetErrFile(mem_, nullptr), "ERKStepSetErrFile");
     check(ERKStepSStolerances(mem_, s.rtol, s.atol), "ERKStepSStolerances");
     check(ERKStepSetMaxNumSteps(mem_, s.max_steps), "ERKStepSetMaxNumSteps");
-    check(ERKStepSetTableNum(mem_, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
+    if (fixed_) {
+      // Classical RK4: c = (0, 1/2, 1/2, 1), A below the diagonal, b = (1, 2, 2, 1) / 6; no embedding.
+      double c[4] = {0, 0.5, 0.5, 1};
+      double A[16] = {0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 1, 0};
+      double b[4] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6};
+      ARKodeButcherTable B = ARKodeButcherTable_Create(4, 4, 0, c, A, b, nullptr);
+      if (!B) throw NumericalError("ARKODE: cannot create the RK4 table");
+      const int flag = ERKStepSetTable(mem_, B);
+      ARKodeButcherTable_Free(B);
+      check(flag, "ERKStepSetTable");
+    } else {
+      check(ERKStepSetTableNum(mem_, ARKODE_DORMAND_PRINCE_7_4_5), "ERKStepSetTableNum");
+    }
   }
   ~ErkIntegrator() override {
     ERKStepFree(&mem_);
@@ -173,11 +190,10 @@ class ErkIntegrator final : public Integrator {
     SUNContext_Free(&ctx_);
   }
   void reset(double t0, const double* x0) override {
-    long steps = 0;
-    ERKStepGetNumSteps(mem_, &steps);
-    steps_before_ += steps;
     std::copy(x0, x0 + n_, N_VGetArrayPointer(y_));
-    check(ERKStepReInit(mem_, sundials_rhs, t0, y_), "ERKStepReInit");
+    // Reset (not ReInit): a one-step method carries nothing across the input jump; the stored derivative is
+    // recomputed from the new state and inputs, the counters and options are kept.
+    check(ERKStepReset(mem_, t0, y_), "ERKStepReset");
     t_ = t0;
     fresh_ = true;
     ++restarts_;
@@ -185,14 +201,22 @@ class ErkIntegrator final : public Integrator {
   void advance(double t1, double* x) override {
     if (t1 > t_) {
       check(ERKStepSetStopTime(mem_, t1), "ERKStepSetStopTime");
-      // Restart strategy: try the whole segment (a control period) as the first step; the error test cuts it
-      // when needed. Without this hint ERKStep's own first-step estimate costs ~3x more steps (README).
-      if (fresh_) check(ERKStepSetInitStep(mem_, t1 - t_), "ERKStepSetInitStep");
+      if (fixed_) {
+        // equal steps no longer than h_max that end exactly at t1
+        const double span = t1 - t_;
+        const double m = std::max(1.0, std::ceil(span / h_max_ * (1 - 1e-12)));
+        check(ERKStepSetFixedStep(mem_, span / m), "ERKStepSetFixedStep");
+      } else if (fresh_) {
+        // Restart strategy: try the whole segment (a control period) as the first step; the error test cuts
+        // it when needed. ERKStep's own first-step estimate costs ~3x more steps (README, integrator table).
+        check(ERKStepSetInitStep(mem_, t1 - t_), "ERKStepSetInitStep");
+      }
       fresh_ = false;
       double tret = t_;
       const int flag = ERKStepEvolve(mem_, t1, y_, &tret, ARK_NORMAL);
       if (flag < 0)
-        throw NumericalError("ARKODE failed at " + at_time(tret) + ": " + ERKStepGetReturnFlagName(flag));
+        throw NumericalError("ARKODE failed at " + at_time(tret) + " (integrating to " + at_time(t1) +
+                             "): " + ERKStepGetReturnFlagName(flag));
       t_ = t1;
     }
     std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, x);
@@ -200,7 +224,7 @@ class ErkIntegrator final : public Integrator {
   IntegratorStats stats() const override {
     long steps = 0;
     ERKStepGetNumSteps(mem_, &steps);
-    return {steps_before_ + steps, cb_.evals, restarts_};
+    return {steps, cb_.evals, restarts_};
   }
 
  private:
@@ -209,13 +233,14 @@ class ErkIntegrator final : public Integrator {
   }
   int n_;
   Callback cb_;
+  bool fixed_;
+  double h_max_;
   SUNContext ctx_ = nullptr;
   N_Vector y_ = nullptr;
   void* mem_ = nullptr;
   double t_ = 0;
   bool fresh_ = true;
   long restarts_ = 0;
-  long steps_before_ = 0;
 };
 
 // ---- classical RK4, fixed step ---------------------------------------------------------------------------
@@ -271,7 +296,8 @@ std::unique_ptr<Integrator> make_integrator(const IntegratorSettings& s, int n, 
   switch (s.method) {
     case IntegratorMethod::cvode_adams:
     case IntegratorMethod::cvode_bdf: return std::make_unique<CvodeIntegrator>(s, n, f, user);
-    case IntegratorMethod::arkode_erk: return std::make_unique<ErkIntegrator>(s, n, f, user);
+    case IntegratorMethod::arkode_erk:
+    case IntegratorMethod::arkode_rk4: return std::make_unique<ErkIntegrator>(s, n, f, user);
     case IntegratorMethod::rk4: return std::make_unique<Rk4Integrator>(s, n, f, user);
   }
   throw ConfigError("integrator.method: unknown");

@@ -92,12 +92,73 @@ CsvWriter::CsvWriter(const std::string& path, const Scenario& sc, const Vec3& s_
   h += '\n';
   h += kColumns;
   file_.write(h);
-  buf_.reserve(1 << 16);
+  pending_.reserve(batch_rows);
+  writer_ = std::thread([this] { writer_loop(); });
+}
+
+CsvWriter::~CsvWriter() { stop_writer(); }
+
+void CsvWriter::stop_writer() {
+  if (!writer_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lk(mutex_);
+    stop_ = true;
+  }
+  cv_.notify_all();
+  writer_.join();
+}
+
+void CsvWriter::writer_loop() {
+  std::vector<Sample> batch;
+  std::string text;
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lk(mutex_);
+      cv_.wait(lk, [this] { return slot_full_ || stop_; });
+      if (!slot_full_) return;  // stopped with nothing left
+      batch.swap(slot_);
+      slot_full_ = false;
+    }
+    cv_.notify_all();
+    try {
+      text.clear();
+      for (const Sample& s : batch) format_row(text, s);
+      file_.write(text);
+    } catch (...) {
+      std::lock_guard<std::mutex> lk(mutex_);
+      if (!error_) error_ = std::current_exception();
+    }
+    batch.clear();
+  }
+}
+
+void CsvWriter::hand_off() {
+  std::unique_lock<std::mutex> lk(mutex_);
+  cv_.wait(lk, [this] { return !slot_full_ || error_; });
+  if (error_) std::rethrow_exception(error_);
+  slot_.swap(pending_);
+  slot_full_ = true;
+  lk.unlock();
+  cv_.notify_all();
+  pending_.clear();
+  pending_.reserve(batch_rows);
 }
 
 void CsvWriter::on_sample(const Sample& s) {
+  pending_.push_back(s);
+  ++rows_;
+  if (pending_.size() >= batch_rows) hand_off();
+}
+
+void CsvWriter::commit() {
+  if (!pending_.empty()) hand_off();
+  stop_writer();  // drains the slot, then ends
+  if (error_) std::rethrow_exception(error_);
+  file_.commit();
+}
+
+void CsvWriter::format_row(std::string& o, const Sample& s) {
   using namespace units;
-  std::string& o = buf_;
   auto put = [&o](double v) {
     append_double(o, v);
     o += ',';
@@ -129,17 +190,6 @@ void CsvWriter::on_sample(const Sample& s) {
   put(rad_to_deg(s.euler_b_e.pitch));
   put(rad_to_deg(s.euler_b_e.roll));
   o.back() = '\n';
-  ++rows_;
-  if (o.size() > (1 << 16) - 2048) {
-    file_.write(o);
-    o.clear();
-  }
-}
-
-void CsvWriter::commit() {
-  if (!buf_.empty()) file_.write(buf_);
-  buf_.clear();
-  file_.commit();
 }
 
 }  // namespace adcs

@@ -1,7 +1,10 @@
 // simulation.cpp — the run loop (see simulation.hpp and STYLE.md "One simulation step").
 #include "adcs/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <future>
+#include <vector>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -50,28 +53,79 @@ Environment environment_at(double t, const TwoBodyOrbit& orbit, const JulianDate
   env.D_e_i = dcm_pef_from_teme(jd_to_gmst(jd));
   const Vec3 r_e = env.D_e_i * env.orbit.r_i;
   const Geodetic g = ecef_to_geodetic(r_e);
-  const Vec3 b_n_nT = igrf.field_ned_nT(decimal_year(jd), g);
-  const Mat3 D_n_e = dcm_ned_from_ecef(g.lat, g.lon);
+  // The sines and cosines once for IGRF and D_n_e; the longitude's straight from r_e (no trigonometry).
+  const double sl = std::sin(g.lat), cl = std::cos(g.lat);
+  const double p = std::hypot(r_e.x(), r_e.y());
+  const double so = p > 0 ? r_e.y() / p : 0.0, co = p > 0 ? r_e.x() / p : 1.0;
+  const Vec3 b_n_nT = igrf.field_ned_nT(decimal_year(jd), sl, cl, so, co, g.h);
+  const Mat3 D_n_e = dcm_ned_from_ecef(sl, cl, so, co);
   env.b_i = env.D_e_i.transpose() * (D_n_e.transpose() * (b_n_nT * units::nT));
   return env;
 }
 
+/// The environment at every control sample, computed ahead, a block at a time, on a second thread. It depends on
+/// t only (the orbit is analytic and the field is taken in the inertial frame), never on the attitude, so it can
+/// run ahead of the integration; the values are those of environment_at(), bit for bit.
+class EnvironmentStream {
+ public:
+  static constexpr long block = 4096;
+  EnvironmentStream(const TwoBodyOrbit& orbit, const JulianDate& jd0, const IgrfModel& igrf, double dt, long n)
+      : orbit_(orbit), jd0_(jd0), igrf_(igrf), dt_(dt), n_(n) {
+    cur_ = compute(0);
+    if (n_ >= block) next_ = std::async(std::launch::async, &EnvironmentStream::compute, this, 1);
+  }
+  ~EnvironmentStream() {
+    if (next_.valid()) next_.wait();
+  }
+  /// Sample k; k must not decrease between calls.
+  const Environment& at(long k) {
+    const long b = k / block;
+    while (b > cur_block_) {
+      cur_ = next_.get();  // rethrows what the worker threw
+      ++cur_block_;
+      if ((cur_block_ + 1) * block <= n_)
+        next_ = std::async(std::launch::async, &EnvironmentStream::compute, this, cur_block_ + 1);
+    }
+    return cur_[static_cast<std::size_t>(k - b * block)];
+  }
+
+ private:
+  std::vector<Environment> compute(long b) const {
+    std::vector<Environment> out;
+    const long k0 = b * block, k1 = std::min(n_ + 1, k0 + block);
+    out.reserve(static_cast<std::size_t>(k1 - k0));
+    for (long k = k0; k < k1; ++k) out.push_back(environment_at(static_cast<double>(k) * dt_, orbit_, jd0_, igrf_));
+    return out;
+  }
+  const TwoBodyOrbit& orbit_;
+  JulianDate jd0_;
+  const IgrfModel& igrf_;
+  double dt_;
+  long n_;
+  long cur_block_ = 0;
+  std::vector<Environment> cur_;
+  std::future<std::vector<Environment>> next_;
+};
+
 /// Wheels at their limit whose acceleration (with the other clamps in place) would push them further.
 int clamp_pattern(const Plant& plant, const WheelParams& wp, const double* x) {
-  Plant trial = plant;
-  trial.u.clamp_mask = 0;
+  bool any_at_limit = false;
+  for (int k = 0; k < 3; ++k) any_at_limit |= std::fabs(x[7 + k]) >= wp.Omega_max;
+  if (!any_at_limit) return 0;  // the common case costs no right-hand side
+  HeldInputs u = plant.u;
+  u.clamp_mask = 0;
   for (int pass = 0; pass < 3; ++pass) {
     double xdot[state_size];
-    gyrostat_rhs(trial.body, trial.u, x, xdot);
-    int mask = trial.u.clamp_mask;
+    gyrostat_rhs(plant.body, u, x, xdot);
+    int mask = u.clamp_mask;
     for (int k = 0; k < 3; ++k) {
       const double Om = x[7 + k];
       if ((Om >= wp.Omega_max && xdot[7 + k] > 0) || (Om <= -wp.Omega_max && xdot[7 + k] < 0)) mask |= 1 << k;
     }
-    if (mask == trial.u.clamp_mask) break;
-    trial.u.clamp_mask = mask;
+    if (mask == u.clamp_mask) break;
+    u.clamp_mask = mask;
   }
-  return trial.u.clamp_mask;
+  return u.clamp_mask;
 }
 
 void check_scenario(const Scenario& sc) {
@@ -120,10 +174,13 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
     }
   }
   auto integ = make_integrator(sc.integrator, state_size, plant_rhs, &plant);
+  double M_inv_norm = 0;  // bounds |dw/dt| for the wheel-limit prediction (Frobenius >= 2-norm)
+  for (int mask = 0; mask < 8; ++mask) M_inv_norm = std::max(M_inv_norm, plant.body.M_inv(mask).norm());
 
   const long n_steps = std::lround(sc.duration / sc.control_dt);
   const long out_every = std::lround(sc.output_dt / sc.control_dt);
   const long progress_every = std::max(1L, n_steps / 200);
+  EnvironmentStream env_stream(orbit, jd0, igrf, sc.control_dt, n_steps);
   Summary sum;
   for (int k = 0; k < 3; ++k) sum.sun_i[k] = s_i[k];
   const double deg1 = units::deg_to_rad(1.0), deg01 = units::deg_to_rad(0.1), deg001 = units::deg_to_rad(0.01);
@@ -135,7 +192,7 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
     if (opt.stop && *opt.stop) throw Interrupted("interrupted at " + at(t));
 
     // 1. environment
-    const Environment env = environment_at(t, orbit, jd0, igrf);
+    const Environment& env = env_stream.at(k);
     // 2. sensors (ideal), from the normalised quaternion
     Vec4 qv(x[0], x[1], x[2], x[3]);
     const double qn = qv.norm();
@@ -165,7 +222,8 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
     if (err >= deg01) start_below_01 = -1; else if (start_below_01 < 0) start_below_01 = t;
     if (sum.t_first_0p01deg < 0 && err < deg001) sum.t_first_0p01deg = t;
     if (sum.t_first_0p01deg >= 0) max_after = std::max(max_after, err);
-    const Vec3 tau_applied = applied_wheel_torque(plant.body, plant.u, x);
+    const Vec3 tau_applied =
+        plant.u.clamp_mask ? applied_wheel_torque(plant.body, plant.u, x) : plant.u.tau_rw_b;
     sum.max_wheel_speed = std::max(sum.max_wheel_speed, Omega.cwiseAbs().maxCoeff());
     sum.max_wheel_torque = std::max(sum.max_wheel_torque, tau_applied.cwiseAbs().maxCoeff());
     sum.max_dipole = std::max(sum.max_dipole, cmd.m_mtq_b.cwiseAbs().maxCoeff());
@@ -205,6 +263,22 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
     integ->reset(tc, x);
     if (plant.u.clamp_mask) sum.wheel_saturated_time += sc.control_dt;
     for (int guard = 0;; ++guard) {
+      // Skip the prediction when no wheel can reach its limit before t1, even at a bound of its acceleration:
+      // |dOmega_k/dt| <= |tau_k| / J_rw + |dw/dt|, |dw/dt| <= |M^-1| (|m| |b| + |tau| + |w| |H|) (2x margin).
+      {
+        const Vec3 w_now(x[4], x[5], x[6]), Om_now(x[7], x[8], x[9]);
+        const double H = (plant.body.J_b * w_now + wp.J_rw * Om_now).norm();
+        const double wdot_max = 2 * M_inv_norm *
+                                (plant.u.m_mtq_b.norm() * plant.u.b_i.norm() + plant.u.tau_rw_b.norm() + w_now.norm() * H);
+        bool reachable = false;
+        for (int j = 0; j < 3; ++j)
+          reachable |= wp.Omega_max - std::fabs(Om_now[j]) <=
+                       (std::fabs(plant.u.tau_rw_b[j]) / wp.J_rw + wdot_max) * (t1 - tc) * 2;
+        if (!reachable) {
+          integ->advance(t1, x);
+          break;
+        }
+      }
       double xdot[state_size];
       gyrostat_rhs(plant.body, plant.u, x, xdot);
       const WheelLimitHit hit = time_to_speed_limit(wp, Vec3(x[7], x[8], x[9]), Vec3(xdot[7], xdot[8], xdot[9]));

@@ -92,8 +92,11 @@ TEST_CASE("the unloading gain's sign makes the wheel momentum decay", "[simulati
 }
 
 TEST_CASE("RK4 and CVODE give the same run", "[simulation][integrator]") {
-  const Scenario a = scenario("case6000", {"duration_s=600", "integrator.rtol=1e-13", "integrator.atol=1e-15"});
+  const Scenario a = scenario("case6000", {"duration_s=600", "integrator.method=cvode_adams", "integrator.rtol=1e-13",
+                                           "integrator.atol=1e-15"});
   const Scenario b = scenario("case6000", {"duration_s=600", "integrator.method=\"rk4\""});
+  REQUIRE(a.integrator.method == IntegratorMethod::cvode_adams);
+  REQUIRE(b.integrator.method == IntegratorMethod::rk4);
   Collect ca, cb;
   run_simulation(a, igrf(), ca);
   run_simulation(b, igrf(), cb);
@@ -104,9 +107,11 @@ TEST_CASE("RK4 and CVODE give the same run", "[simulation][integrator]") {
     dw = std::max(dw, (ca.rows[i].Omega_rw - cb.rows[i].Omega_rw).cwiseAbs().maxCoeff());
   }
   INFO("max differences: pointing " << dp << " rad, wheel speed " << dw << " rad/s");
-  // RK4 at 0.1 s is self-converged here (it agrees with RK4 at 0.025 s to 3e-12 deg and 1e-9 RPM: rates are
-  // <= 0.03 rad/s); CVODE at rtol 1e-13 restarted 6000 times carries a global error of a few 1e-7 deg, which
-  // the wheel loop (kd / J_rw ~ 1000 1/s) turns into ~1e-5 rad/s of wheel speed. Bounds: 1e-6 deg, 1e-4 rad/s.
+  CHECK(dp > 0);  // two different methods were compared
+  // RK4 at 0.1 s is self-converged here (test below: ~4e-11 deg); CVODE at rtol 1e-13, restarted 6000 times,
+  // differs from it by ~5e-9 deg and ~1e-7 rad/s (measured), the wheel loop (kd / J_rw ~ 1000 1/s) amplifying
+  // the solver's error in the body rate. Bounds 1e-6 deg and 1e-4 rad/s leave room for CVODE's error control,
+  // which is not reproducible across compilers to better than a few orders of magnitude of its tolerance.
   CHECK(dp < units::deg_to_rad(1e-6));
   CHECK(dw < 1e-4);
 }
@@ -132,4 +137,27 @@ TEST_CASE("the plant enforces the actuator limits for any flight software", "[si
   CHECK(s.max_wheel_speed == Approx(sc.wheels.Omega_max).epsilon(1e-12));
   CHECK(s.max_speed_overshoot <= 1e-9 * sc.wheels.Omega_max);
   CHECK(s.wheel_saturated_time > 100);
+}
+
+TEST_CASE("the shipped integrator set-up is converged", "[simulation][integrator]") {
+  // The shipped configs integrate with RK4 at the control period (0.1 s). Halving the step twice (0.025 s)
+  // changes the first 2 h of the 4000 RPM run (tumble, saturation, acquisition) by ~4e-11 deg in pointing and
+  // ~4e-9 RPM in wheel speed (bench_integrators): RK4's error scales as h^4, so these differences are the
+  // error of the shipped set-up. Bounds 100x above what was measured, to allow other compilers' rounding.
+  const Scenario a = scenario("case4000", {"duration_s=7200"});
+  const Scenario b = scenario("case4000", {"duration_s=7200", "integrator.rk4_step_s=0.025"});
+  REQUIRE(a.integrator.method == IntegratorMethod::rk4);
+  REQUIRE(a.integrator.rk4_step == 0.1);
+  Collect ca, cb;
+  run_simulation(a, igrf(), ca);
+  run_simulation(b, igrf(), cb);
+  REQUIRE(ca.rows.size() == cb.rows.size());
+  double dp = 0, dw = 0;
+  for (std::size_t i = 0; i < ca.rows.size(); ++i) {
+    dp = std::max(dp, std::fabs(ca.rows[i].point_err - cb.rows[i].point_err));
+    dw = std::max(dw, (ca.rows[i].Omega_rw - cb.rows[i].Omega_rw).cwiseAbs().maxCoeff());
+  }
+  INFO("max differences: pointing " << units::rad_to_deg(dp) << " deg, wheel speed " << units::rad_s_to_rpm(dw) << " RPM");
+  CHECK(units::rad_to_deg(dp) < 4e-9);
+  CHECK(units::rad_s_to_rpm(dw) < 4e-7);
 }

@@ -13,5 +13,7 @@ Mat3 dcm_pef_from_teme(double gmst);
 /// D_n_e at geodetic latitude `lat` and east longitude `lon` [rad]: x_n = D_n_e x_e [3].
 /// Rows are the north, east, down unit vectors expressed in ECEF.
 Mat3 dcm_ned_from_ecef(double lat, double lon);
+/// The same from the sines and cosines of latitude and longitude (when the caller has them: no trigonometry).
+Mat3 dcm_ned_from_ecef(double sin_lat, double cos_lat, double sin_lon, double cos_lon);
 
 }  // namespace adcs

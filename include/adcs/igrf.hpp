@@ -63,8 +63,12 @@ class IgrfModel {
   /// coefficient (nT; SV in nT/yr). Throws DataError naming the file and the line: missing file, no header,
   /// a row with the wrong number of columns, a non-numeric token, n or m out of range, duplicate or missing (n, m).
   static IgrfModel load(const std::string& path);
+  /// The same reader over a table held in memory: `text` is the table, `origin` names it in messages (load()
+  /// reads the file and calls this with its path). At most max_epochs epochs.
+  static IgrfModel parse(const std::string& text, const std::string& origin);
+  static constexpr int max_epochs = 1000;  // IGRF-13 has 25, IGRF-14 26: a guard against a runaway header
 
-  const std::string& source() const { return source_; }  // the path given to load()
+  const std::string& source() const { return source_; }  // the path given to load() (the origin of parse())
   const std::vector<double>& epochs() const { return epochs_; }
   double first_epoch() const { return epochs_.front(); }
   double last_epoch() const { return epochs_.back(); }
@@ -91,6 +95,10 @@ class IgrfModel {
   /// valid: finite, |lat| <= pi/2, h > -b; a date outside the table's range extends its first or last interval).
   /// No allocation, no file access, no trig call per order m.
   Vec3 field_ned_nT(double year_dec, const Geodetic& p) const;
+  /// The same from the sines and cosines of the geodetic latitude and longitude and the height h_m (m), for a
+  /// caller that has them already (the simulation's environment step): no trigonometry here.
+  Vec3 field_ned_nT(double year_dec, double sin_lat, double cos_lat, double sin_lon, double cos_lon,
+                    double h_m) const;
 
  private:
   /// One (n, m) slot of an interval: the coefficients at its start epoch and their rate over it (each pair

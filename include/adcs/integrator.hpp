@@ -4,7 +4,8 @@
 //   with Newton and a dense direct solver); [2] Reynolds et al., ARKODE user guide v5 (ERKStep);
 //   [3] the classical Runge-Kutta method (fixed step) for cross-checks.
 // Methods: cvode_adams (Adams-Moulton, fixed-point), cvode_bdf (BDF, Newton + dense LU), arkode_erk (ERKStep,
-//   Dormand-Prince 5(4), first step of each restart = the whole segment), rk4 (fixed step <= rk4_step).
+//   Dormand-Prince 5(4), first step of each restart = the whole segment), arkode_rk4 (ERKStep with the classical
+//   RK4 tableau at a fixed step <= rk4_step), rk4 (our own fixed-step RK4, the independent cross-check).
 // Usage: reset(t0, x0) at every input jump (a restart), then advance(t1, x) integrates to exactly t1 (no
 // integration past t1: the held inputs end there).
 #pragma once
@@ -16,15 +17,15 @@ namespace adcs {
 /// dx/dt = f(t, x); `user` is passed through.
 using RhsFunction = void (*)(double t, const double* x, double* xdot, void* user);
 
-enum class IntegratorMethod { cvode_adams, cvode_bdf, arkode_erk, rk4 };
+enum class IntegratorMethod { cvode_adams, cvode_bdf, arkode_erk, arkode_rk4, rk4 };
 IntegratorMethod integrator_method_from_string(const std::string& s);  // throws ConfigError
 std::string to_string(IntegratorMethod m);
 
 struct IntegratorSettings {
-  IntegratorMethod method = IntegratorMethod::arkode_erk;
+  IntegratorMethod method = IntegratorMethod::rk4;
   double rtol = 1e-10;     // relative tolerance (CVODE / ARKODE)
   double atol = 1e-12;     // absolute tolerance, same units as each state component
-  double rk4_step = 0.1;   // s, largest step of the fixed-step RK4
+  double rk4_step = 0.1;   // s, largest step of the fixed-step methods (arkode_rk4, rk4)
   long max_steps = 100000; // internal steps allowed per advance() call
   void validate() const;   // throws ConfigError
 };

@@ -8,8 +8,13 @@
 // preceded by '#' lines: epoch, frames, quaternion order, Euler sequence, `# s_i = x y z`.
 // Numbers are the shortest decimal text that round-trips the double (std::to_chars).
 #pragma once
+#include <condition_variable>
 #include <cstdio>
+#include <exception>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "adcs/simulation.hpp"
 
@@ -36,16 +41,34 @@ class AtomicFile {
 /// Writes `text` to `path` atomically.
 void write_file_atomic(const std::string& path, const std::string& text);
 
+/// Streams samples to a CSV file. Formatting (the costly part: ~40 numbers a row) runs on a second thread, fed in
+/// batches of `batch_rows` samples through a one-slot hand-off, so memory stays bounded (three batches) whatever
+/// the run's length, and the rows come out in order: the file is byte-identical to a single-threaded write.
 class CsvWriter final : public SampleSink {
  public:
+  static constexpr std::size_t batch_rows = 2048;
   CsvWriter(const std::string& path, const Scenario& sc, const Vec3& s_i);
-  void on_sample(const Sample& s) override;
-  void commit();  // writes what is buffered, then renames
+  ~CsvWriter() override;  // without commit(): stops the thread, removes the temporary file
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+  void on_sample(const Sample& s) override;  // rethrows a write error of the formatting thread (IoError)
+  void commit();  // writes what is pending, then renames; throws IoError
   long rows() const { return rows_; }
 
  private:
+  void hand_off();
+  void writer_loop();
+  void stop_writer();
+  static void format_row(std::string& out, const Sample& s);
+
   AtomicFile file_;
-  std::string buf_;
+  std::vector<Sample> pending_;  // filled by the simulation thread
+  std::vector<Sample> slot_;     // handed to the writer thread (guarded by mutex_)
+  bool slot_full_ = false, stop_ = false;
+  std::exception_ptr error_;     // first error of the writer thread (guarded by mutex_)
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::thread writer_;
   long rows_ = 0;
 };
 

@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
       {"cvode_adams rtol 1e-12", {"integrator.method=cvode_adams", "integrator.rtol=1e-12", "integrator.atol=1e-14"}},
       {"cvode_bdf rtol 1e-10", {"integrator.method=cvode_bdf", "integrator.rtol=1e-10", "integrator.atol=1e-12"}},
       {"arkode_erk (DP5) rtol 1e-10", {"integrator.method=arkode_erk", "integrator.rtol=1e-10", "integrator.atol=1e-12"}},
-      {"rk4 0.1 s", {"integrator.method=rk4", "integrator.rk4_step_s=0.1"}},
+      {"arkode_rk4 0.1 s", {"integrator.method=arkode_rk4", "integrator.rk4_step_s=0.1"}},
+      {"rk4 0.1 s (shipped)", {"integrator.method=rk4", "integrator.rk4_step_s=0.1"}},
       {"rk4 0.05 s", {"integrator.method=rk4", "integrator.rk4_step_s=0.05"}},
   };
   std::printf("first %s s of case4000; reference: RK4 at 0.0125 s; wall = median of %d runs\n", duration.c_str(),

@@ -1,0 +1,114 @@
+// bench_run.cpp — the figures of the performance issue for one 24-h run of configs/case4000.json as shipped.
+//
+// Prints a table and a last machine-readable line `BENCH key=value ...`:
+//   igrf_us       IGRF-13 degree 13, geodetic input, per evaluation (field_ned_nT at 2022.42)
+//   rhs_ns        one right-hand side of the gyrostat (dynamics.cpp)
+//   step_us       one control step of the whole simulation (environment, sensors, controller, integration)
+//   setup_s       loading and checking the config and the coefficient table
+//   sim_s         the 24-h run without output (a sink that drops the samples)
+//   csv_s         what writing the 1-Hz CSV adds (run with the CSV writer minus sim_s)
+//   total_s       set-up + run + CSV, the wall time of `sunsim run` less process start
+// Every figure is the median of N repeats (default 5). Usage: bench_run [repeats=5] [duration_s=86400]
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "adcs/config.hpp"
+#include "adcs/dynamics.hpp"
+#include "adcs/igrf.hpp"
+#include "adcs/output.hpp"
+#include "adcs/units.hpp"
+
+using namespace adcs;
+using clk = std::chrono::steady_clock;
+
+namespace {
+double seconds_since(clk::time_point t0) { return std::chrono::duration<double>(clk::now() - t0).count(); }
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+struct Drop final : SampleSink {
+  void on_sample(const Sample&) override {}
+};
+volatile double g_sink = 0;  // keeps the micro-benchmarks from being optimised away
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
+  const std::string duration = argc > 2 ? argv[2] : "86400";
+  const std::string src = SUNSIM_SOURCE_DIR;
+  const std::string config = src + "/configs/case4000.json";
+  char tmpl[] = "/tmp/sunsim_bench_XXXXXX";
+  const std::string dir = ::mkdtemp(tmpl);
+
+  std::vector<double> setup, sim, with_csv, igrf_us, rhs_ns;
+  long steps = 0;
+  for (int r = 0; r < repeats; ++r) {
+    auto t0 = clk::now();
+    const RunConfig rc = load_run_config(config, {"duration_s=" + duration}, src + "/data");
+    const IgrfModel igrf = IgrfModel::load(rc.igrf_coeffs);
+    setup.push_back(seconds_since(t0));
+
+    Drop drop;
+    t0 = clk::now();
+    const Summary s = run_simulation(rc.scenario, igrf, drop);
+    sim.push_back(seconds_since(t0));
+    steps = s.control_steps;
+
+    t0 = clk::now();
+    {
+      CsvWriter csv(dir + "/bench.csv", rc.scenario, sun_direction(rc.scenario));
+      run_simulation(rc.scenario, igrf, csv);
+      csv.commit();
+    }
+    with_csv.push_back(seconds_since(t0));
+
+    // micro-benchmarks
+    const int n_igrf = 1000000;
+    t0 = clk::now();
+    double acc = 0;
+    for (int i = 0; i < n_igrf; ++i) {
+      const double lat = -1.5 + 3.0 * (i % 1000) / 1000.0, lon = 0.006283 * (i % 997);
+      acc += igrf.field_ned_nT(2022.42, Geodetic{lat, lon, 500e3 + (i % 7) * 50e3}).x();
+    }
+    igrf_us.push_back(seconds_since(t0) / n_igrf * 1e6);
+    const BodyParams body(rc.scenario.J_b, rc.scenario.wheels.J_rw);
+    HeldInputs u;
+    u.tau_rw_b = Vec3(0.01, -0.02, 0.03);
+    u.m_mtq_b = Vec3(10, -5, 20);
+    u.b_i = Vec3(2e-5, -1e-5, 3e-5);
+    double x[state_size] = {0.9, 0.1, -0.3, 0.3, 0.01, -0.02, 0.024, 100, -200, 300}, xd[state_size];
+    const int n_rhs = 10000000;
+    t0 = clk::now();
+    for (int i = 0; i < n_rhs; ++i) {
+      x[4] = 1e-3 * (i & 15);
+      gyrostat_rhs(body, u, x, xd);
+      acc += xd[5];
+    }
+    rhs_ns.push_back(seconds_since(t0) / n_rhs * 1e9);
+    g_sink = acc;
+  }
+  std::remove((dir + "/bench.csv").c_str());
+  ::rmdir(dir.c_str());
+
+  const double sim_s = median(sim), csv_s = std::max(0.0, median(with_csv) - sim_s), setup_s = median(setup);
+  std::printf("sunsim bench: configs/case4000.json as shipped, %s s simulated, median of %d runs\n", duration.c_str(),
+              repeats);
+  std::printf("  %-44s %12.4f\n", "IGRF-13 deg 13, geodetic (us / eval)", median(igrf_us));
+  std::printf("  %-44s %12.1f\n", "gyrostat right-hand side (ns / eval)", median(rhs_ns));
+  std::printf("  %-44s %12.3f\n", "control step, whole simulation (us)", sim_s / steps * 1e6);
+  std::printf("  %-44s %12.3f\n", "set-up: config + coefficient table (s)", setup_s);
+  std::printf("  %-44s %12.3f\n", "simulation, no output (s)", sim_s);
+  std::printf("  %-44s %12.3f\n", "CSV output at 1 Hz, added (s)", csv_s);
+  std::printf("  %-44s %12.3f\n", "total: set-up + simulation + CSV (s)", setup_s + median(with_csv));
+  std::printf("BENCH igrf_us=%.4f rhs_ns=%.1f step_us=%.3f setup_s=%.4f sim_s=%.3f csv_s=%.3f total_s=%.3f\n",
+              median(igrf_us), median(rhs_ns), sim_s / steps * 1e6, setup_s, sim_s, csv_s,
+              setup_s + median(with_csv));
+  return 0;
+}

@@ -497,6 +497,8 @@ std::string summary_to_json(const Summary& s, const Scenario& sc) {
   j["max_dipole_Am2"] = s.max_dipole;
   j["dipole_limit_Am2"] = sc.mtq.m_max;
   j["h_rw_norm_end_Nms"] = s.h_rw_norm_end;
+  j["initial_momentum_Nms"] = (sc.J_b * sc.w0_b_bi + sc.wheels.J_rw * sc.Omega0_rw).norm();  // |H| at t = 0
+  j["wheel_capacity_Nms"] = sc.wheels.J_rw * sc.wheels.Omega_max;  // what one wheel holds at its limit
   j["max_quat_norm_error"] = s.max_quat_norm_error;
   j["s_i"] = {s.sun_i[0], s.sun_i[1], s.sun_i[2]};
   j["duration_s"] = sc.duration;

@@ -55,6 +55,10 @@ void IntegratorSettings::validate() const {
 
 namespace {
 
+// A segment t1 - t0 computed from sample times k dt carries a rounding error that grows with t (~7e-9 s at one
+// year): a step may exceed h_max by this relative slack rather than be split in two.
+constexpr double step_slack = 1e-6;
+
 struct Callback {
   RhsFunction f;
   void* user;
@@ -204,7 +208,7 @@ class ErkIntegrator final : public Integrator {
       if (fixed_) {
         // equal steps no longer than h_max that end exactly at t1
         const double span = t1 - t_;
-        const double m = std::max(1.0, std::ceil(span / h_max_ * (1 - 1e-12)));
+        const double m = std::max(1.0, std::ceil(span / h_max_ - step_slack));
         check(ERKStepSetFixedStep(mem_, span / m), "ERKStepSetFixedStep");
       } else if (fresh_) {
         // Restart strategy: try the whole segment (a control period) as the first step; the error test cuts
@@ -217,6 +221,11 @@ class ErkIntegrator final : public Integrator {
       if (flag < 0)
         throw NumericalError("ARKODE failed at " + at_time(tret) + " (integrating to " + at_time(t1) +
                              "): " + ERKStepGetReturnFlagName(flag));
+      const double* y = N_VGetArrayPointer(y_);
+      for (int i = 0; i < n_; ++i)  // a fixed step has no error test to notice a NaN
+        if (!std::isfinite(y[i]))
+          throw NumericalError("ARKODE: the state is not finite (NaN or Inf) at " + at_time(t1) + ", component " +
+                               std::to_string(i));
       t_ = t1;
     }
     std::copy(N_VGetArrayPointer(y_), N_VGetArrayPointer(y_) + n_, x);
@@ -256,10 +265,14 @@ class Rk4Integrator final : public Integrator {
   void advance(double t1, double* x) override {
     const double span = t1 - t_;
     if (span > 0) {
-      // Equal steps no longer than h_max; a tiny relative slack keeps 0.1 / 0.1 at one step.
-      const long m = std::max(1L, static_cast<long>(std::ceil(span / h_max_ * (1 - 1e-12))));
+      // Equal steps no longer than h_max (1 + step_slack).
+      const long m = std::max(1L, static_cast<long>(std::ceil(span / h_max_ - step_slack)));
       const double h = span / static_cast<double>(m);
       for (long j = 0; j < m; ++j) step(t_ + h * static_cast<double>(j), h);
+      for (int i = 0; i < n_; ++i)
+        if (!std::isfinite(x_[i]))
+          throw NumericalError("RK4: the state is not finite (NaN or Inf) at " + at_time(t1) + ", component " +
+                               std::to_string(i));
       t_ = t1;
     }
     std::copy(x_.begin(), x_.end(), x);

@@ -261,7 +261,7 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
     const double t1 = static_cast<double>(k + 1) * sc.control_dt;
     double tc = t;
     integ->reset(tc, x);
-    if (plant.u.clamp_mask) sum.wheel_saturated_time += sc.control_dt;
+    if (Omega.cwiseAbs().maxCoeff() >= wp.Omega_max) sum.wheel_saturated_time += sc.control_dt;
     for (int guard = 0;; ++guard) {
       // Skip the prediction when no wheel can reach its limit before t1, even at a bound of its acceleration:
       // |dOmega_k/dt| <= |tau_k| / J_rw + |dw/dt|, |dw/dt| <= |M^-1| (|m| |b| + |tau| + |w| |H|) (2x margin).

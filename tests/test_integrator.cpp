@@ -65,15 +65,20 @@ TEST_CASE("reset restarts from a new state", "[integrator]") {
 }
 
 TEST_CASE("a NaN in the right-hand side stops with the time", "[integrator]") {
-  IntegratorSettings s;
-  auto integ = make_integrator(s, 1, nan_after_1, nullptr);
-  double x[1] = {1};
-  integ->reset(0, x);
-  try {
-    integ->advance(2.0, x);
-    FAIL("no error");
-  } catch (const NumericalError& e) {
-    CHECK(std::string(e.what()).find("t = ") != std::string::npos);
+  for (auto m : {IntegratorMethod::cvode_adams, IntegratorMethod::cvode_bdf, IntegratorMethod::arkode_erk,
+                 IntegratorMethod::arkode_rk4, IntegratorMethod::rk4}) {
+    IntegratorSettings s;
+    s.method = m;
+    auto integ = make_integrator(s, 1, nan_after_1, nullptr);
+    double x[1] = {1};
+    integ->reset(0, x);
+    INFO(to_string(m));
+    try {
+      integ->advance(2.0, x);
+      FAIL("no error");
+    } catch (const NumericalError& e) {
+      CHECK(std::string(e.what()).find("t = ") != std::string::npos);
+    }
   }
 }
 

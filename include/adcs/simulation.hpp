@@ -75,7 +75,7 @@ struct Summary {
   double wheel_speed_norm_6h = -1;   // rad/s, |Omega| at t = 6 h (-1 when the run is shorter)
   double wheel_speed_norm_12h = -1;  // rad/s
   double wheel_speed_norm_end = 0;   // rad/s
-  double wheel_saturated_time = 0;   // s, time with at least one wheel at its speed limit
+  double wheel_saturated_time = 0;   // s, control periods that start with at least one wheel at its speed limit
   double max_wheel_torque = 0;       // N m, max |tau_rw| per axis
   double max_dipole = 0;             // A m^2, max |m| per axis
   double h_rw_norm_end = 0;          // N m s

@@ -1,0 +1,170 @@
+// test_plot.cpp — the figures (scripts/plot.sh, gnuplot) and the generated report (`sunsim report`), end to end
+// with the real binary on two short runs (600 s of case4000 and case6000: a second of simulation each).
+//
+// 1. plot.sh OUTDIR case4000 case6000 exits 0 and writes every figure of both runs, fig01..fig16, and the five
+//    comparison figures, as non-empty PNG (by signature) and PDF (by signature).
+// 2. sunsim report writes report.md (no report.md.tmp left), which names both runs, quotes their metrics as
+//    the summaries hold them and embeds every PNG by its relative path.
+// 3. Failures are clear: a CSV without the column point_err_deg makes plot.sh exit non-zero with a message
+//    naming the column (and nothing is drawn); a missing CSV is named; report without a summary exits 4 (data
+//    error) naming the file.
+// Needs gnuplot (scripts/setup.sh installs gnuplot-nox). Takes a few seconds.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "cli_util.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using testutil::slurp;
+
+/// Runs a shell command, stdout and stderr captured.
+testutil::CommandResult run_shell(const std::string& cmd, const std::string& scratch) {
+  const std::string out = scratch + "/cmd.out", err = scratch + "/cmd.err";
+  const int raw = std::system((cmd + " >'" + out + "' 2>'" + err + "'").c_str());
+  testutil::CommandResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  std::remove(out.c_str());
+  std::remove(err.c_str());
+  return r;
+}
+
+/// A scratch folder removed at the end of the test.
+struct TempDir {
+  std::string path = testutil::make_temp_dir();
+  ~TempDir() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove_all(path, ec);
+  }
+};
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+/// A 600-s run of configs/NAME.json into `dir`.
+void short_run(const std::string& name, const std::string& dir) {
+  const auto r = testutil::run_sunsim("run --config " + q(std::string(SUNSIM_SOURCE_DIR) + "/configs/" + name + ".json") +
+                                      " --set duration_s=600 --quiet -o " + q(dir));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  REQUIRE(testutil::file_exists(dir + "/" + name + ".csv"));
+}
+
+const std::vector<std::string> run_figures = {
+    "fig01_sun_eci",    "fig02_true_anomaly", "fig03_sun_body",      "fig04_point_err",  "fig05_body_rate",
+    "fig06_wheel_torque", "fig07_wheel_speed", "fig08_wheel_momentum", "fig09_field_body", "fig10_field_norm",
+    "fig11_mtq_torque", "fig12_mtq_dipole",   "fig13_euler_eci",     "fig14_euler_pef",  "fig15_saturation",
+    "fig16_momentum_total"};
+const std::vector<std::string> compare_figures = {"compare_point_err", "compare_wheel_speed_norm",
+                                                  "compare_wheel_momentum", "compare_momentum_total",
+                                                  "compare_saturation"};
+
+/// The file starts with `magic` (and so is not empty).
+bool starts_with(const std::string& path, const std::string& magic) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(magic.size(), '\0');
+  in.read(&head[0], static_cast<std::streamsize>(head.size()));
+  return in && head == magic;
+}
+
+std::string g(double v, int sig) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", sig, v);
+  return buf;
+}
+
+}  // namespace
+
+TEST_CASE("plot.sh draws every figure of two short runs and sunsim report embeds them", "[plot]") {
+  TempDir tmp;
+  REQUIRE(!tmp.path.empty());
+  short_run("case4000", tmp.path);
+  short_run("case6000", tmp.path);
+
+  const std::string plot = std::string(SUNSIM_SOURCE_DIR) + "/scripts/plot.sh";
+  const auto p = run_shell(q(plot) + " " + q(tmp.path) + " case4000 case6000", tmp.path);
+  INFO("plot.sh stderr:\n" << p.err);
+  REQUIRE(p.status == 0);
+
+  std::vector<std::string> pngs;  // relative to the output folder
+  for (const std::string run : {"case4000", "case6000"})
+    for (const auto& f : run_figures) pngs.push_back("figures/" + run + "/" + f);
+  for (const auto& f : compare_figures) pngs.push_back("figures/" + f);
+  for (const auto& base : pngs) {
+    INFO(base);
+    CHECK(starts_with(tmp.path + "/" + base + ".png", "\x89PNG\r\n\x1a\n"));
+    CHECK(starts_with(tmp.path + "/" + base + ".pdf", "%PDF-"));
+    CHECK(fs::file_size(tmp.path + "/" + base + ".png") > 10000);  // a drawn figure, not an empty canvas
+  }
+
+  const auto r = testutil::run_sunsim("report --dir " + q(tmp.path) + " --runs case4000,case6000 --quiet");
+  INFO("report stderr:\n" << r.err);
+  REQUIRE(r.status == 0);
+  REQUIRE(testutil::file_exists(tmp.path + "/report.md"));
+  CHECK_FALSE(testutil::file_exists(tmp.path + "/report.md.tmp"));
+  const std::string md = slurp(tmp.path + "/report.md");
+  CHECK(md.find("figure missing") == std::string::npos);
+  for (const auto& base : pngs) {
+    INFO(base);
+    CHECK(md.find("](" + base + ".png)") != std::string::npos);
+  }
+  // Both runs, their metrics as the summaries hold them, the parameter that differs.
+  for (const std::string run : {"case4000", "case6000"}) {
+    const auto s = nlohmann::json::parse(slurp(tmp.path + "/" + run + ".summary.json"));
+    INFO(run);
+    CHECK(md.find("| " + run) != std::string::npos);
+    CHECK(md.find("| " + g(s.at("max_wheel_rpm").get<double>(), 6) + " |") != std::string::npos);
+    CHECK(md.find("| " + g(s.at("final_point_err_deg").get<double>(), 3) + " |") != std::string::npos);
+    CHECK(md.find(g(s.at("rhs_evals").get<double>(), 10)) != std::string::npos);
+  }
+  CHECK(md.find("| `wheels.max_speed_rpm` | **4000.0** | **6000.0** |") != std::string::npos);
+  CHECK(md.find("`t_acq_1deg_s`") != std::string::npos);
+  CHECK(md.find("IGRF-13") != std::string::npos);
+}
+
+TEST_CASE("plot.sh and sunsim report fail clearly on missing inputs", "[plot]") {
+  TempDir tmp;
+  REQUIRE(!tmp.path.empty());
+  short_run("case4000", tmp.path);
+  const std::string plot = std::string(SUNSIM_SOURCE_DIR) + "/scripts/plot.sh";
+
+  SECTION("a CSV without point_err_deg: non-zero exit naming the column, nothing drawn") {
+    // broken.* = case4000.* with the column point_err_deg removed (found by its header name).
+    const std::string dir = tmp.path;
+    const auto cut = run_shell(
+        "awk -F, -v OFS=, '/^#/ {print; next} !h {h = 1; for (i = 1; i <= NF; i++) if ($i == \"point_err_deg\") k = i} "
+        "{s = \"\"; for (i = 1; i <= NF; i++) if (i != k) s = s (s == \"\" ? \"\" : \",\") $i; print s}' " +
+            q(dir + "/case4000.csv") + " > " + q(dir + "/broken.csv") + " && cp " + q(dir + "/case4000.summary.json") +
+            " " + q(dir + "/broken.summary.json") + " && cp " + q(dir + "/case4000.config.json") + " " +
+            q(dir + "/broken.config.json"),
+        tmp.path);
+    REQUIRE(cut.status == 0);
+    REQUIRE(slurp(dir + "/broken.csv").find("point_err_deg") == std::string::npos);
+
+    const auto p = run_shell(q(plot) + " " + q(dir) + " broken", tmp.path);
+    INFO(p.err);
+    CHECK(p.status != 0);
+    CHECK(p.err.find("missing column \"point_err_deg\"") != std::string::npos);
+    CHECK_FALSE(testutil::file_exists(dir + "/figures/broken/fig04_point_err.png"));
+  }
+  SECTION("a missing CSV is named") {
+    const auto p = run_shell(q(plot) + " " + q(tmp.path) + " case4000 nosuchrun", tmp.path);
+    INFO(p.err);
+    CHECK(p.status != 0);
+    CHECK(p.err.find("nosuchrun.csv") != std::string::npos);
+  }
+  SECTION("sunsim report without a summary: data error naming the file") {
+    const auto r = testutil::run_sunsim("report --dir " + q(tmp.path) + " --runs case4000,nosuchrun");
+    INFO(r.err);
+    CHECK(r.status == 4);
+    CHECK(r.err.find("nosuchrun.summary.json") != std::string::npos);
+    CHECK_FALSE(testutil::file_exists(tmp.path + "/report.md"));
+  }
+}

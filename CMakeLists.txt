@@ -17,8 +17,22 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 set(SUNSIM_WARNINGS -Wall -Wextra -Wpedantic)
+
+# Sanitizers (./test.sh builds build-asan/ with SUNSIM_SANITIZE=ON) and the libFuzzer harnesses (fuzz/run.sh
+# builds build-fuzz/ with clang and SUNSIM_FUZZ=ON, which implies the sanitizers). Everything is instrumented.
+option(SUNSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SUNSIM_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
+if(SUNSIM_SANITIZE OR SUNSIM_FUZZ)
+  set(SUNSIM_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${SUNSIM_SANITIZER_FLAGS})
+  add_link_options(${SUNSIM_SANITIZER_FLAGS})
+endif()
+if(SUNSIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # --- library -----------------------------------------------------------------
 file(GLOB ADCS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
@@ -27,32 +41,44 @@ target_include_directories(adcs PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(adcs
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-          SUNDIALS::sunnonlinsolfixedpoint_shared nlohmann_json::nlohmann_json)
+          SUNDIALS::sunnonlinsolfixedpoint_shared
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only: not needed by an installed consumer
 target_compile_options(adcs PRIVATE ${SUNSIM_WARNINGS})
-target_compile_definitions(adcs PRIVATE
-  SUNSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_library(adcs::adcs ALIAS adcs)  # the same name as the installed package's target
 
 # --- app -----------------------------------------------------------------------
+# --version: generated/sunsim_version.hpp is refreshed at every build from `git describe` (rewritten only when
+# the description changes), the project version outside git (cmake/sunsim_version.cmake).
 find_package(Git QUIET)
-set(SUNSIM_GIT_DESCRIBE "${PROJECT_VERSION}")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE _gd
-    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _gr)
-  if(_gr EQUAL 0 AND _gd)
-    set(SUNSIM_GIT_DESCRIBE "${PROJECT_VERSION}-${_gd}")
-  endif()
-endif()
+set(SUNSIM_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+add_custom_target(sunsim_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${SUNSIM_GENERATED_DIR}/sunsim_version.hpp
+          -DPROJECT_VERSION=${PROJECT_VERSION} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/sunsim_version.cmake
+  BYPRODUCTS ${SUNSIM_GENERATED_DIR}/sunsim_version.hpp
+  VERBATIM)
+# `sunsim schema` prints the config schema compiled into the binary.
+add_custom_command(OUTPUT ${SUNSIM_GENERATED_DIR}/run_config_schema.cpp
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/schema/run-config.schema.json
+          -DOUTPUT=${SUNSIM_GENERATED_DIR}/run_config_schema.cpp -DSYMBOL=run_config_schema_json
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/schema/run-config.schema.json ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  VERBATIM)
 file(GLOB SUNSIM_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/sunsim/*.cpp)
-add_executable(sunsim ${SUNSIM_APP_SOURCES})
+add_executable(sunsim ${SUNSIM_APP_SOURCES} ${SUNSIM_GENERATED_DIR}/run_config_schema.cpp)
+add_dependencies(sunsim sunsim_version)
+target_include_directories(sunsim PRIVATE ${SUNSIM_GENERATED_DIR})
 target_link_libraries(sunsim PRIVATE adcs CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(sunsim PRIVATE ${SUNSIM_WARNINGS})
-target_compile_definitions(sunsim PRIVATE
-  SUNSIM_VERSION="${SUNSIM_GIT_DESCRIBE}"
-  SUNSIM_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# The data folder of a binary run from the build tree (the installed one looks beside itself first; see
+# apps/sunsim/paths.cpp for the order).
+target_compile_definitions(sunsim PRIVATE SUNSIM_BUILD_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# --- install: library + package config, headers, app, tables (cmake/SunsimInstall.cmake) ---------------------
+include(${PROJECT_SOURCE_DIR}/cmake/SunsimInstall.cmake)
 
 # --- tests ---------------------------------------------------------------------
 if(SUNSIM_BUILD_TESTS)
@@ -67,7 +93,15 @@ if(SUNSIM_BUILD_TESTS)
     SUNSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SUNSIM_BINARY="$<TARGET_FILE:sunsim>")
   add_dependencies(sunsim_tests sunsim)
-  catch_discover_tests(sunsim_tests)
+  catch_discover_tests(sunsim_tests EXTRA_ARGS --warn NoTests)  # a name ctest mangles fails, not passes
+  # The installed copy used from a project outside the tree (examples/custom_controller); plain builds only (a
+  # sanitized libadcs.a would need the sanitizer runtime on the consumer's link line).
+  if(NOT (SUNSIM_SANITIZE OR SUNSIM_FUZZ))
+    add_test(NAME install_and_consume
+      COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+              ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER} "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>")
+    set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300 LABELS install)
+  endif()
 endif()
 
 # --- benchmarks ------------------------------------------------------------------
@@ -80,4 +114,9 @@ if(SUNSIM_BUILD_BENCH)
     target_compile_options(${name} PRIVATE ${SUNSIM_WARNINGS})
     target_compile_definitions(${name} PRIVATE SUNSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
+endif()
+
+# --- fuzzing (fuzz/run.sh) --------------------------------------------------------------------------------------
+if(SUNSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()

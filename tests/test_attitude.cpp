@@ -59,7 +59,7 @@ std::vector<Quat> quat_spread() {
 }
 }  // namespace
 
-TEST_CASE("elementary rotations are frame rotations; rot3(90 deg) maps X to -Y", "[attitude]") {
+TEST_CASE("elementary rotations are frame rotations, rot3(90 deg) maps X to -Y", "[attitude]") {
   // Tolerance 1e-15: cos(pi/2) = 6.1e-17 and one product.
   const Vec3 x_b = rot3(90 * deg) * Vec3::UnitX();
   CHECK((x_b - Vec3(0, -1, 0)).norm() <= 1e-15);

@@ -171,7 +171,7 @@ void run(const PropagateArgs& args, const Context& ctx) {
                           &args.true_deg, &args.epoch}) {
       if (f->given()) throw adcs::ConfigError(f->name + " cannot be combined with --config (the config gives the orbit)");
     }
-    const adcs::Scenario sc = adcs::load_run_config(args.config, {}, ctx.data_dir).scenario;
+    const adcs::Scenario sc = load_config_arg(args.config, {}, ctx.data_dir).scenario;  // "-": stdin
     el = sc.orbit;
     epoch = sc.epoch_utc;
     const bool any_times = args.times.given() || args.t0.given() || args.t1.given() || args.dt.given();
@@ -241,9 +241,9 @@ void add_propagate_command(CLI::App& app, Context& ctx) {
   add(args->t1, "last sample time, s from the epoch (included when t1 - t0 is a multiple of dt)");
   add(args->dt, "sample step, s");
   args->config_option = cmd->add_option("--config", args->config,
-                                        "take the orbit and epoch from a run config (JSON) instead of the flags; "
-                                        "times default to the run's output grid")
-                            ->check(CLI::ExistingFile);
+                                        "take the orbit and epoch from a run config (JSON, - for stdin) instead of "
+                                        "the flags; times default to the run's output grid")
+                            ->check(config_file_or_stdin());
   cmd->footer(
       "Output (stdout): CSV, one header line then one row per sample time; numbers are the shortest text that\n"
       "round-trips the double. Columns:\n"

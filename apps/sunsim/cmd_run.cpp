@@ -2,12 +2,17 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+
+#include <nlohmann/json.hpp>
 
 #include "adcs/config.hpp"
 #include "adcs/error.hpp"
@@ -21,12 +26,21 @@
 namespace sunsim {
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;  // set by SIGINT/SIGTERM; the run loop polls it
-extern "C" void on_signal(int) { g_stop = 1; }
+volatile std::sig_atomic_t g_stop = 0;  // the signal number of a SIGINT/SIGTERM; the run loop polls it
+// The first signal asks the run to stop cleanly (temporaries removed, exit 128 + signal); a second one, if the
+// run does not react (a long integrator step), kills the process the default way.
+extern "C" void on_signal(int sig) {
+  if (g_stop) {
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+  g_stop = sig;
+}
 
 struct RunOpts {
   std::string config;
   std::string output_dir;
+  CLI::Option* output_dir_opt = nullptr;
   std::vector<std::string> sets;
   bool print_config = false;
 };
@@ -46,38 +60,57 @@ void progress_bar(double frac, double t, void* user) {
   std::fflush(stderr);
 }
 
-void ensure_output_dir(const std::string& dir) {
+/// Checked before the run starts. An existing folder must be writable (probed by creating and removing a file:
+/// access() says yes to root on a read-only mount). A missing folder is created when its parent exists (like
+/// mkdir, not mkdir -p: a mistyped path fails instead of growing a tree). Returns true if it created the folder.
+bool ensure_output_dir(const std::string& dir) {
   namespace fs = std::filesystem;
+  if (dir.empty()) throw adcs::IoError("output folder: empty path");
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw adcs::IoError("output folder \"" + dir + "\" does not exist and cannot be created: " + ec.message());
-  if (::access(dir.c_str(), W_OK) != 0) throw adcs::IoError("output folder \"" + dir + "\" is not writable");
+  bool created = false;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw adcs::IoError("output folder \"" + dir + "\" exists and is not a folder");
+  } else {
+    fs::path parent = fs::path(dir).parent_path();
+    if (parent.empty()) parent = ".";
+    if (!fs::is_directory(parent, ec))
+      throw adcs::IoError("output folder \"" + dir + "\" does not exist and its parent \"" + parent.string() +
+                          (fs::exists(parent, ec) ? "\" is not a folder" : "\" does not exist") +
+                          " (sunsim creates only the last folder of the path)");
+    if (!fs::create_directory(dir, ec) || ec)
+      throw adcs::IoError("output folder \"" + dir + "\" cannot be created: " + ec.message());
+    created = true;
+  }
+  std::string probe = dir + "/.sunsim-probe-XXXXXX";
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) {
+    const int e = errno;
+    if (created) ::rmdir(dir.c_str());
+    throw adcs::IoError("output folder \"" + dir + "\" is not writable: " + std::strerror(e));
+  }
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return created;
 }
 
-void execute(const RunOpts& o, const Context& ctx) {
-  adcs::RunConfig rc = adcs::load_run_config(o.config, o.sets, ctx.data_dir);
-  if (!o.output_dir.empty()) rc.output_dir = o.output_dir;
-  if (o.print_config) {
-    std::cout << rc.resolved_json;
-    return;
-  }
-  const adcs::Scenario& sc = rc.scenario;
-  const adcs::IgrfModel igrf = adcs::IgrfModel::load(rc.igrf_coeffs);
-  const adcs::JulianDate jd0 = adcs::utc_to_jd(sc.epoch_utc);
-  const double y0 = adcs::decimal_year(jd0), y1 = adcs::decimal_year(adcs::jd_add_seconds(jd0, sc.duration));
-  if (y0 < igrf.first_epoch() || y1 > igrf.max_date())
-    throw adcs::ConfigError(o.config + ": epoch_utc / duration_s: the run spans decimal years " + std::to_string(y0) +
-                            " to " + std::to_string(y1) + ", outside the range of \"" + rc.igrf_coeffs + "\" (" +
-                            std::to_string(igrf.first_epoch()) + " to " + std::to_string(igrf.max_date()) + ")");
-  if (igrf.in_extrapolation(y1) && !ctx.quiet)
-    std::cerr << "sunsim: warning: the run reaches " << y1 << ", beyond the table's secular-variation interval; "
-              << "the field is extrapolated\n";
-  ensure_output_dir(rc.output_dir);
-  const std::string base = rc.output_dir + "/" + sc.name;
+/// An acquisition time for the end summary: "t = 123.4 s", or "never" (the summary's -1).
+std::string acq_text(double t) {
+  if (t < 0) return "never";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "t = %.1f s", t);
+  return buf;
+}
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+std::string year_text(double y) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", y);
+  return buf;
+}
+
+/// The run and its three files, which land together or not at all.
+void run_to_files(const adcs::RunConfig& rc, const adcs::IgrfModel& igrf, const Context& ctx) {
+  const adcs::Scenario& sc = rc.scenario;
+  const std::string base = rc.output_dir + "/" + sc.name;
   const bool tty = !ctx.quiet && ::isatty(STDERR_FILENO);
   Progress prog;
   prog.name = sc.name;
@@ -102,21 +135,70 @@ void execute(const RunOpts& o, const Context& ctx) {
   summary.write(adcs::summary_to_json(sum, sc));
   echo.write(rc.resolved_json);
   csv.commit();
-  summary.commit();
-  echo.commit();
+  try {
+    summary.commit();
+    echo.commit();
+  } catch (...) {
+    std::remove((base + ".csv").c_str());
+    std::remove((base + ".summary.json").c_str());
+    throw;
+  }
 
   if (!ctx.quiet) {
     using adcs::units::rad_to_deg;
     using adcs::units::rad_s_to_rpm;
     std::fprintf(stderr,
                  "%s: %.0f s simulated in %.2f s wall (%ld control steps, %ld integrator steps)\n"
-                 "  pointing < 1 deg from t = %.1f s, < 0.1 deg from t = %.1f s; final error %.2e deg\n"
+                 "  pointing < 1 deg from %s, < 0.1 deg from %s; final error %.2e deg\n"
                  "  wheel speed: max %.1f RPM (limit %.0f), norm at end %.3g RPM; saturated %.0f s\n"
                  "  outputs: %s.csv, %s.summary.json, %s.config.json\n",
-                 sc.name.c_str(), sc.duration, sum.wall_s, sum.control_steps, sum.steps, sum.t_acq_1deg,
-                 sum.t_acq_0p1deg, rad_to_deg(sum.final_point_err), rad_s_to_rpm(sum.max_wheel_speed),
-                 rad_s_to_rpm(sc.wheels.Omega_max), rad_s_to_rpm(sum.wheel_speed_norm_end), sum.wheel_saturated_time,
+                 sc.name.c_str(), sc.duration, sum.wall_s, sum.control_steps, sum.steps,
+                 acq_text(sum.t_acq_1deg).c_str(), acq_text(sum.t_acq_0p1deg).c_str(),
+                 rad_to_deg(sum.final_point_err), rad_s_to_rpm(sum.max_wheel_speed), rad_s_to_rpm(sc.wheels.Omega_max), rad_s_to_rpm(sum.wheel_speed_norm_end), sum.wheel_saturated_time,
                  base.c_str(), base.c_str(), base.c_str());
+  }
+}
+
+void execute(const RunOpts& o, Context& ctx) {
+  // --output-dir is an override of output_dir like --set, so the resolved config echoes where the run went
+  std::vector<std::string> sets = o.sets;
+  if (o.output_dir_opt && o.output_dir_opt->count() > 0) sets.push_back("output_dir=" + nlohmann::json(o.output_dir).dump());
+  adcs::RunConfig rc = load_config_arg(o.config, sets, ctx.data_dir);  // "-": stdin
+  if (o.print_config) {
+    std::cout << rc.resolved_json;
+    return;
+  }
+  const adcs::Scenario& sc = rc.scenario;
+  const adcs::IgrfModel igrf = adcs::IgrfModel::load(rc.igrf_coeffs);
+  const adcs::JulianDate jd0 = adcs::utc_to_jd(sc.epoch_utc);
+  const adcs::JulianDate jd1 = adcs::jd_add_seconds(jd0, sc.duration);
+  const double y0 = adcs::decimal_year(jd0), y1 = adcs::decimal_year(jd1);
+  const std::string allowed = "; allowed: a run within decimal years " + year_text(igrf.first_epoch()) + " to " +
+                              year_text(igrf.max_date()) + ", the range of \"" + rc.igrf_coeffs + "\"";
+  const std::string epoch = "\"" + adcs::format_utc(sc.epoch_utc) + "\" (decimal year " + year_text(y0) + ")";
+  if (y0 < igrf.first_epoch())
+    throw adcs::ConfigError(o.config + ": epoch_utc: " + epoch + " is before the table's first epoch" + allowed);
+  if (y0 > igrf.max_date())
+    throw adcs::ConfigError(o.config + ": epoch_utc: " + epoch + " is after the table's last date" + allowed);
+  if (y1 > igrf.max_date())
+    throw adcs::ConfigError(o.config + ": epoch_utc + duration_s: the run from " + epoch + " ends at \"" +
+                            adcs::format_utc(adcs::jd_to_utc(jd1)) + "\" (decimal year " + year_text(y1) +
+                            "), after the table's last date" + allowed);
+  if (igrf.in_extrapolation(y1) && !ctx.quiet)
+    std::cerr << "sunsim: warning: the run reaches " << y1 << ", beyond the table's secular-variation interval; "
+              << "the field is extrapolated\n";
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const bool created = ensure_output_dir(rc.output_dir);
+  try {
+    run_to_files(rc, igrf, ctx);
+  } catch (const adcs::Interrupted& e) {
+    if (created) ::rmdir(rc.output_dir.c_str());  // only if empty
+    ctx.stop_signal = g_stop;
+    throw adcs::Interrupted(std::string(g_stop == SIGTERM ? "SIGTERM" : "SIGINT") + ": " + e.what());
+  } catch (...) {
+    if (created) ::rmdir(rc.output_dir.c_str());
+    throw;
   }
 }
 
@@ -125,10 +207,15 @@ void execute(const RunOpts& o, const Context& ctx) {
 void add_run_command(CLI::App& app, Context& ctx) {
   auto o = std::make_shared<RunOpts>();
   CLI::App* sub = app.add_subcommand("run", "Simulate one run of Sun-acquisition mode from a JSON config");
-  sub->add_option("-c,--config", o->config, "Run config (JSON); see configs/ and the README's config reference")
+  sub->add_option("-c,--config", o->config,
+                  "Run config (JSON), - for stdin; see configs/ and the README's config reference")
       ->required()
-      ->check(CLI::ExistingFile);
-  sub->add_option("-o,--output-dir", o->output_dir, "Output folder (overrides the config's output_dir)");
+      ->check(config_file_or_stdin());
+  o->output_dir_opt =
+      sub->add_option("-o,--output-dir", o->output_dir,
+                      "Output folder (overrides the config's output_dir); created if missing when its parent exists")
+          ->check(CLI::Validator([](std::string& v) { return v.empty() ? std::string("must not be empty") : std::string(); },
+                                 "DIR", "non-empty"));
   sub->add_option("--set", o->sets, "Override a config key: key.path=value (JSON value), repeatable");
   sub->add_flag("--print-config", o->print_config, "Print the resolved config (defaults filled in) and exit");
   sub->callback([o, &ctx] { execute(*o, ctx); });

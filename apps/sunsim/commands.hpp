@@ -4,6 +4,11 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
+
+namespace adcs {
+struct RunConfig;
+}
 
 namespace sunsim {
 
@@ -16,7 +21,7 @@ enum Exit : int {
   exit_data = 4,        // bad or missing data file / malformed stdin
   exit_numerical = 5,   // integrator failure, NaN
   exit_io = 6,          // output cannot be written
-  exit_interrupted = 130,
+  exit_interrupted = 130,  // SIGINT (128 + 2); SIGTERM exits 143 (128 + 15)
 };
 
 /// Shared by all subcommands.
@@ -25,11 +30,26 @@ struct Context {
   std::string data_dir;  // default folder of the coefficient tables
   bool quiet = false;
   bool verbose = false;
+  int stop_signal = 0;   // set by a command stopped by SIGINT/SIGTERM: main exits 128 + it (130, 143)
 };
 
 void add_igrf_command(CLI::App& app, Context& ctx);
 void add_sun_command(CLI::App& app, Context& ctx);
 void add_propagate_command(CLI::App& app, Context& ctx);
 void add_run_command(CLI::App& app, Context& ctx);
+void add_report_command(CLI::App& app, Context& ctx);
+void add_schema_command(CLI::App& app, Context& ctx);
+
+/// The folder of the coefficient tables and why it was chosen (the search order is in paths.cpp).
+struct DataDir {
+  std::string path;
+  std::string origin;  // "environment SUNSIM_DATA_DIR", "installed, beside the executable", "source tree", ...
+};
+DataDir find_data_dir();
+/// A --config check: an existing file, or "-" for standard input.
+CLI::Validator config_file_or_stdin();
+/// adcs::load_run_config, or the config read from standard input when `path` is "-".
+adcs::RunConfig load_config_arg(const std::string& path, const std::vector<std::string>& overrides,
+                                const std::string& data_dir);
 
 }  // namespace sunsim

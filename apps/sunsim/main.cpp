@@ -10,31 +10,36 @@
 #include "adcs/simulation.hpp"
 #include "commands.hpp"
 
-#ifndef SUNSIM_VERSION
-#define SUNSIM_VERSION "unknown"
-#endif
-#ifndef SUNSIM_DATA_DIR
-#define SUNSIM_DATA_DIR "data"
-#endif
+#include "sunsim_version.hpp"  // SUNSIM_VERSION, generated at build time from `git describe` (CMakeLists.txt)
 
 int main(int argc, char** argv) {
   sunsim::Context ctx;
   ctx.version = SUNSIM_VERSION;
-  ctx.data_dir = SUNSIM_DATA_DIR;
+  const sunsim::DataDir data = sunsim::find_data_dir();  // search order in paths.cpp and the README
+  ctx.data_dir = data.path;
 
-  CLI::App app{"sunsim — Sun-acquisition ADCS simulator (reaction wheels, magnetorquers, IGRF-13)"};
+  CLI::App app{"sunsim — Sun-acquisition ADCS simulator (reaction wheels, magnetorquers, IGRF-13)", "sunsim"};
   app.set_version_flag("--version", std::string("sunsim ") + ctx.version);
   app.require_subcommand(0, 1);
   app.fallthrough();  // global flags may follow the subcommand
   app.add_flag("-q,--quiet", ctx.quiet, "No progress, no summary on stderr (errors still printed)");
   app.add_flag("-v,--verbose", ctx.verbose, "More detail on stderr");
-  app.footer(
+  const std::string exit_codes =
       "Exit codes: 0 ok, 1 unexpected failure, 2 usage, 3 config/input value, 4 data file or stdin,\n"
-      "            5 numerical failure, 6 output I/O, 130 interrupted.");
+      "            5 numerical failure, 6 output I/O, 130 interrupted (SIGINT), 143 terminated (SIGTERM).";
+  app.footer(exit_codes);
   sunsim::add_run_command(app, ctx);
   sunsim::add_igrf_command(app, ctx);
   sunsim::add_sun_command(app, ctx);
   sunsim::add_propagate_command(app, ctx);
+  sunsim::add_report_command(app, ctx);
+  sunsim::add_schema_command(app, ctx);
+  // Every subcommand's --help ends with the exit codes; the top-level one also names the data folder.
+  for (CLI::App* sub : app.get_subcommands({}))
+    if (sub->get_footer().find("Exit codes:") == std::string::npos)
+      sub->footer(sub->get_footer() + (sub->get_footer().empty() ? "" : "\n\n") + exit_codes);
+  app.footer("Data folder (IGRF tables): " + data.path + " (" + data.origin +
+             "); the environment variable SUNSIM_DATA_DIR overrides it.\n" + exit_codes);
 
   // `sunsim --config FILE ...` is short for `sunsim run --config FILE ...`.
   std::vector<std::string> args(argv + 1, argv + argc);
@@ -52,7 +57,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? sunsim::exit_ok : sunsim::exit_usage;
   } catch (const adcs::Interrupted& e) {
     std::cerr << "sunsim: " << e.what() << "; no output written\n";
-    return sunsim::exit_interrupted;
+    return ctx.stop_signal > 0 ? 128 + ctx.stop_signal : sunsim::exit_interrupted;
   } catch (const adcs::ConfigError& e) {
     std::cerr << "sunsim: error: " << e.what() << "\n";
     return sunsim::exit_config;

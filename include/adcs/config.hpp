@@ -1,6 +1,7 @@
 // config.hpp — the run configuration: one JSON file per run, every key checked, converted to SI in one place.
 //
-// The reference of every key (unit, default, range, meaning) is in the README, "Config reference".
+// The reference of every key (unit, default, range, meaning) is the JSON Schema schema/run-config.schema.json
+// (`sunsim schema`), and the table generated from it, docs/config-reference.md (`sunsim schema --markdown`).
 // Errors (ConfigError) name the key path, the value and what is allowed; unknown keys are refused with the
 // nearest known key suggested. `--set key.path=value` overrides go through the same checks.
 #pragma once

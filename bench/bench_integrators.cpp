@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   };
   std::printf("first %s s of case4000; reference: RK4 at 0.0125 s; wall = median of %d runs\n", duration.c_str(),
               repeats);
-  std::printf("%-24s %10s %12s %10s %16s %18s\n", "set-up", "wall_s", "rhs_evals", "steps", "max d_err_deg",
+  std::printf("%-28s %10s %12s %10s %16s %18s\n", "set-up", "wall_s", "rhs_evals", "steps", "max d_err_deg",
               "max d_Omega_rpm");
   for (const Variant& v : variants) {
     const Scenario sc = scenario(v.sets);
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
     double de = 0, dw = 0;
     for (std::size_t i = 0; i < k.err.size(); ++i) de = std::max(de, std::fabs(k.err[i] - ref.err[i]));
     for (std::size_t i = 0; i < k.om.size(); ++i) dw = std::max(dw, std::fabs(k.om[i] - ref.om[i]));
-    std::printf("%-24s %10.3f %12ld %10ld %16.3e %18.3e\n", v.label, walls[walls.size() / 2], s.rhs_evals, s.steps,
+    std::printf("%-28s %10.3f %12ld %10ld %16.3e %18.3e\n", v.label, walls[walls.size() / 2], s.rhs_evals, s.steps,
                 units::rad_to_deg(de), units::rad_s_to_rpm(dw));
   }
   return 0;

@@ -212,7 +212,7 @@ class ErkIntegrator final : public Integrator {
         check(ERKStepSetFixedStep(mem_, span / m), "ERKStepSetFixedStep");
       } else if (fresh_) {
         // Restart strategy: try the whole segment (a control period) as the first step; the error test cuts
-        // it when needed. ERKStep's own first-step estimate costs ~3x more steps (README, integrator table).
+        // it when needed. ERKStep's own first-step estimate after each restart starts far smaller.
         check(ERKStepSetInitStep(mem_, t1 - t_), "ERKStepSetInitStep");
       }
       fresh_ = false;

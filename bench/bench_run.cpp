@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
     t0 = clk::now();
     for (int i = 0; i < n_rhs; ++i) {
       x[4] = 1e-3 * (i & 15);
-      gyrostat_rhs(body, u, x, xd);
+      gyrostat_rhs(body, u, 0.0, x, xd);
       acc += xd[5];
     }
     rhs_ns.push_back(seconds_since(t0) / n_rhs * 1e9);

@@ -35,10 +35,18 @@ Vec3 clip_wheel_torque(const WheelParams& p, const Vec3& tau_cmd) {
   return tau_cmd.cwiseMax(-p.tau_max).cwiseMin(p.tau_max);
 }
 
-Vec3 speed_limit_wheel_torque(const WheelParams& p, const Vec3& tau, const Vec3& Omega) {
+Vec3 speed_limit_wheel_torque(const WheelParams& p, const Vec3& tau, const Vec3& Omega, double dt) {
   Vec3 out = tau;
   for (int k = 0; k < 3; ++k) {
-    if ((Omega[k] >= p.Omega_max && tau[k] > 0) || (Omega[k] <= -p.Omega_max && tau[k] < 0)) out[k] = 0;
+    const bool outward = (tau[k] > 0 && Omega[k] >= 0) || (tau[k] < 0 && Omega[k] <= 0);
+    if (!outward) continue;  // toward zero speed: always allowed
+    const double room = p.Omega_max - std::fabs(Omega[k]);  // rad/s left before the limit
+    if (room <= 0) {
+      out[k] = 0;
+    } else if (dt > 0) {
+      const double most = p.J_rw * room / dt;  // reaches the limit at the end of dt
+      if (std::fabs(tau[k]) > most) out[k] = std::copysign(most, tau[k]);
+    }
   }
   return out;
 }

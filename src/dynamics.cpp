@@ -32,11 +32,11 @@ struct Rates {
   Vec3 tau_free;  // motor torques with the clamped entries zeroed
 };
 
-Rates body_rates(const BodyParams& p, const HeldInputs& u, const double* x) {
+Rates body_rates(const BodyParams& p, const HeldInputs& u, double t, const double* x) {
   const Quat q(x[0], x[1], x[2], x[3]);  // Eigen's (w, x, y, z) constructor; q_b_i rotates body -> inertial
   const Vec3 w(x[4], x[5], x[6]);
   const Vec3 Omega(x[7], x[8], x[9]);
-  const Vec3 b_b = q.normalized().conjugate() * u.b_i;  // D_b_i b_i
+  const Vec3 b_b = q.normalized().conjugate() * u.b_i_at(t);  // D_b_i b_i
   const Vec3 tau_mtq = u.m_mtq_b.cross(b_b);
   const Vec3 H = p.J_b * w + p.J_rw * Omega;
   Vec3 tau_free = u.tau_rw_b;
@@ -46,8 +46,8 @@ Rates body_rates(const BodyParams& p, const HeldInputs& u, const double* x) {
 }
 }  // namespace
 
-void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, const double* x, double* xdot) {
-  const Rates r = body_rates(p, u, x);
+void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot) {
+  const Rates r = body_rates(p, u, t, x);
   const Vec4 qdot = quat_derivative(Vec4(x[0], x[1], x[2], x[3]), Vec3(x[4], x[5], x[6]));
   for (int k = 0; k < 4; ++k) xdot[k] = qdot[k];
   for (int k = 0; k < 3; ++k) {
@@ -56,8 +56,8 @@ void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, const double* x, dou
   }
 }
 
-Vec3 applied_wheel_torque(const BodyParams& p, const HeldInputs& u, const double* x) {
-  const Rates r = body_rates(p, u, x);
+Vec3 applied_wheel_torque(const BodyParams& p, const HeldInputs& u, double t, const double* x) {
+  const Rates r = body_rates(p, u, t, x);
   Vec3 tau = r.tau_free;
   for (int k = 0; k < 3; ++k)
     if (u.clamp_mask & (1 << k)) tau[k] = p.J_rw * r.wdot[k];

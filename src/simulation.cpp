@@ -22,14 +22,16 @@
 namespace adcs {
 namespace {
 
+constexpr double hold_settle = 600;  // s after the first sample below 0.01 deg: the start of the "hold" metric
+
 struct Plant {
   BodyParams body;
   HeldInputs u;
 };
 
-void plant_rhs(double /*t*/, const double* x, double* xdot, void* user) {
+void plant_rhs(double t, const double* x, double* xdot, void* user) {
   const auto* p = static_cast<const Plant*>(user);
-  gyrostat_rhs(p->body, p->u, x, xdot);
+  gyrostat_rhs(p->body, p->u, t, x, xdot);
 }
 
 std::string at(double t) {
@@ -108,7 +110,7 @@ class EnvironmentStream {
 };
 
 /// Wheels at their limit whose acceleration (with the other clamps in place) would push them further.
-int clamp_pattern(const Plant& plant, const WheelParams& wp, const double* x) {
+int clamp_pattern(const Plant& plant, const WheelParams& wp, double t, const double* x) {
   bool any_at_limit = false;
   for (int k = 0; k < 3; ++k) any_at_limit |= std::fabs(x[7 + k]) >= wp.Omega_max;
   if (!any_at_limit) return 0;  // the common case costs no right-hand side
@@ -116,7 +118,7 @@ int clamp_pattern(const Plant& plant, const WheelParams& wp, const double* x) {
   u.clamp_mask = 0;
   for (int pass = 0; pass < 3; ++pass) {
     double xdot[state_size];
-    gyrostat_rhs(plant.body, u, x, xdot);
+    gyrostat_rhs(plant.body, u, t, x, xdot);
     int mask = u.clamp_mask;
     for (int k = 0; k < 3; ++k) {
       const double Om = x[7 + k];
@@ -152,6 +154,14 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
                        AttitudeController* fsw) {
   const auto wall0 = std::chrono::steady_clock::now();
   check_scenario(sc);
+  {  // the field model must cover the run (the CLI checks this too, with the config's key names)
+    const JulianDate j0 = utc_to_jd(sc.epoch_utc);
+    const double y0 = decimal_year(j0), y1 = decimal_year(jd_add_seconds(j0, sc.duration));
+    if (y0 < igrf.first_epoch() || y1 > igrf.max_date())
+      throw ConfigError("the run spans decimal years " + std::to_string(y0) + " to " + std::to_string(y1) +
+                        ", outside the field model's range " + std::to_string(igrf.first_epoch()) + " to " +
+                        std::to_string(igrf.max_date()));
+  }
   sc.wheels.validate();
   sc.mtq.validate();
   const TwoBodyOrbit orbit(sc.orbit);
@@ -185,14 +195,17 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
   for (int k = 0; k < 3; ++k) sum.sun_i[k] = s_i[k];
   const double deg1 = units::deg_to_rad(1.0), deg01 = units::deg_to_rad(0.1), deg001 = units::deg_to_rad(0.01);
   double start_below_1 = 0, start_below_01 = 0;  // start of the current run of samples below the bound (-1: above)
-  double max_after = -1;
+  double max_after = -1, max_hold = -1;
+  long saturated_periods = 0;
+  const double rate = 1.0 / sc.control_dt;  // t = k / rate: 2477.6 rather than 24776 * 0.1 = 2477.6000000000004
 
   for (long k = 0;; ++k) {
-    const double t = static_cast<double>(k) * sc.control_dt;
+    const double t = static_cast<double>(k) / rate;
     if (opt.stop && *opt.stop) throw Interrupted("interrupted at " + at(t));
 
-    // 1. environment
-    const Environment& env = env_stream.at(k);
+    // 1. environment (a copy: the next sample's may move the stream to its next block)
+    const Environment env = env_stream.at(k);
+    const Vec3 b_i_next = k < n_steps ? env_stream.at(k + 1).b_i : env.b_i;
     // 2. sensors (ideal), from the normalised quaternion
     Vec4 qv(x[0], x[1], x[2], x[3]);
     const double qn = qv.norm();
@@ -208,13 +221,16 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
     const SensorReadings y = ideal_sensors(D_b_i, s_i, env.b_i, w, Omega);
     // 3. flight software, held to the next sample
     Commands cmd = ctrl.step(y);
-    // the actuators' own limits, whatever the software asked for
-    cmd.tau_rw_b = speed_limit_wheel_torque(wp, clip_wheel_torque(wp, cmd.tau_rw_b), Omega);
+    // the actuators' own limits, whatever the software asked for; the wheel drive's speed limiter gives a wheel
+    // no more torque toward its limit than reaches it by the next sample
+    cmd.tau_rw_b = speed_limit_wheel_torque(wp, clip_wheel_torque(wp, cmd.tau_rw_b), Omega, sc.control_dt);
     cmd.m_mtq_b = cmd.m_mtq_b.cwiseMax(-sc.mtq.m_max).cwiseMin(sc.mtq.m_max);
     plant.u.tau_rw_b = cmd.tau_rw_b;
     plant.u.m_mtq_b = cmd.m_mtq_b;
     plant.u.b_i = env.b_i;
-    plant.u.clamp_mask = clamp_pattern(plant, wp, x);
+    plant.u.b_i_rate = (b_i_next - env.b_i) * rate;  // the field follows the orbit inside the period
+    plant.u.t0 = t;
+    plant.u.clamp_mask = clamp_pattern(plant, wp, t, x);
 
     // metrics, from every control sample
     const double err = pointing_error(y.s_b);
@@ -222,8 +238,9 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
     if (err >= deg01) start_below_01 = -1; else if (start_below_01 < 0) start_below_01 = t;
     if (sum.t_first_0p01deg < 0 && err < deg001) sum.t_first_0p01deg = t;
     if (sum.t_first_0p01deg >= 0) max_after = std::max(max_after, err);
+    if (sum.t_first_0p01deg >= 0 && t >= sum.t_first_0p01deg + hold_settle) max_hold = std::max(max_hold, err);
     const Vec3 tau_applied =
-        plant.u.clamp_mask ? applied_wheel_torque(plant.body, plant.u, x) : plant.u.tau_rw_b;
+        plant.u.clamp_mask ? applied_wheel_torque(plant.body, plant.u, t, x) : plant.u.tau_rw_b;
     sum.max_wheel_speed = std::max(sum.max_wheel_speed, Omega.cwiseAbs().maxCoeff());
     sum.max_wheel_torque = std::max(sum.max_wheel_torque, tau_applied.cwiseAbs().maxCoeff());
     sum.max_dipole = std::max(sum.max_dipole, cmd.m_mtq_b.cwiseAbs().maxCoeff());
@@ -258,47 +275,59 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
     }
 
     // 4. integrate to the next sample, stopping exactly where a wheel reaches its speed limit
-    const double t1 = static_cast<double>(k + 1) * sc.control_dt;
+    const double t1 = static_cast<double>(k + 1) / rate;
     double tc = t;
     integ->reset(tc, x);
-    if (Omega.cwiseAbs().maxCoeff() >= wp.Omega_max) sum.wheel_saturated_time += sc.control_dt;
+    if (Omega.cwiseAbs().maxCoeff() >= wp.Omega_max * (1 - 1e-6)) ++saturated_periods;
     for (int guard = 0;; ++guard) {
       // Skip the prediction when no wheel can reach its limit before t1, even at a bound of its acceleration:
       // |dOmega_k/dt| <= |tau_k| / J_rw + |dw/dt|, |dw/dt| <= |M^-1| (|m| |b| + |tau| + |w| |H|) (2x margin).
       {
         const Vec3 w_now(x[4], x[5], x[6]), Om_now(x[7], x[8], x[9]);
         const double H = (plant.body.J_b * w_now + wp.J_rw * Om_now).norm();
-        const double wdot_max = 2 * M_inv_norm *
-                                (plant.u.m_mtq_b.norm() * plant.u.b_i.norm() + plant.u.tau_rw_b.norm() + w_now.norm() * H);
+        const double b_max = std::max(plant.u.b_i.norm(), b_i_next.norm());
+        const double wdot_max =
+            2 * M_inv_norm * (plant.u.m_mtq_b.norm() * b_max + plant.u.tau_rw_b.norm() + w_now.norm() * H);
         bool reachable = false;
         for (int j = 0; j < 3; ++j)
           reachable |= wp.Omega_max - std::fabs(Om_now[j]) <=
                        (std::fabs(plant.u.tau_rw_b[j]) / wp.J_rw + wdot_max) * (t1 - tc) * 2;
-        if (!reachable) {
+        if (!reachable || guard > 8) {
           integ->advance(t1, x);
           break;
         }
       }
       double xdot[state_size];
-      gyrostat_rhs(plant.body, plant.u, x, xdot);
+      gyrostat_rhs(plant.body, plant.u, tc, x, xdot);
       const WheelLimitHit hit = time_to_speed_limit(wp, Vec3(x[7], x[8], x[9]), Vec3(xdot[7], xdot[8], xdot[9]));
-      if (hit.axis < 0 || tc + hit.dt >= t1 || guard > 8) {
+      if (hit.axis < 0 || tc + hit.dt >= t1) {
         integ->advance(t1, x);
         break;
       }
-      // Close the gap: re-predict from the new state (the acceleration is nearly constant, so 1-3 passes).
+      // Close the gap toward the limit the wheel was heading for: re-predict from the new state (the acceleration
+      // is nearly constant, so 1-3 passes). If the wheel turns back or the gap would close only after t1, go on
+      // without touching it: the next guard pass predicts again from where it is.
+      const int j = hit.axis;
+      const double dir = xdot[7 + j] > 0 ? 1.0 : -1.0;
+      const double target = dir * wp.Omega_max;
+      tc += hit.dt;
+      integ->advance(tc, x);
+      bool reached = false;
       for (int pass = 0; pass < 4; ++pass) {
-        const double target = xdot[7 + hit.axis] > 0 ? wp.Omega_max : -wp.Omega_max;
-        const double gap = target - x[7 + hit.axis];
-        if (std::fabs(gap) <= 1e-13 * wp.Omega_max) break;
-        gyrostat_rhs(plant.body, plant.u, x, xdot);
-        const double dt = gap / xdot[7 + hit.axis];
+        const double gap = target - x[7 + j];
+        if (std::fabs(gap) <= 1e-12 * wp.Omega_max) {
+          reached = true;
+          break;
+        }
+        gyrostat_rhs(plant.body, plant.u, tc, x, xdot);
+        if (!(dir * xdot[7 + j] > 0)) break;  // turned back before the limit
+        const double dt = gap / xdot[7 + j];
         if (!(dt > 0) || tc + dt >= t1) break;
         tc += dt;
         integ->advance(tc, x);
       }
-      x[7 + hit.axis] = xdot[7 + hit.axis] > 0 ? wp.Omega_max : -wp.Omega_max;
-      plant.u.clamp_mask = clamp_pattern(plant, wp, x);
+      if (reached) x[7 + j] = target;  // rounding-sized: the wheel is at its limit
+      plant.u.clamp_mask = clamp_pattern(plant, wp, tc, x);
       integ->reset(tc, x);
     }
     for (int j = 0; j < state_size; ++j)
@@ -314,6 +343,8 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
   }
 
   sum.t_acq_1deg = start_below_1;
+  sum.max_point_err_hold = max_hold;
+  sum.wheel_saturated_time = static_cast<double>(saturated_periods) * sc.control_dt;
   sum.t_acq_0p1deg = start_below_01;
   sum.max_point_err_after_acq = max_after;
   sum.control_steps = n_steps;

@@ -78,3 +78,20 @@ TEST_CASE("each coil saturates at its own limit", "[actuators]") {
   const Vec3 raw = b.cross(p.k_mtr * Vec3(5.0, 3.0, -2.0)) / (p.b_avg * p.b_avg);
   for (int k = 0; k < 3; ++k) CHECK((d[k] > 0) == (raw[k] > 0));
 }
+
+TEST_CASE("the wheel drive's speed limiter reaches the limit at the end of the period", "[actuators]") {
+  // With dt > 0 a wheel takes no more torque toward its limit than J_rw (Omega_max - |Omega|) / dt: held for dt
+  // at constant acceleration it lands on the limit (closed form), and torque back is untouched.
+  WheelParams p;
+  p.Omega_max = 400;
+  const double dt = 0.1;
+  const Vec3 Om(399.9, -399.99, 10.0);
+  const Vec3 t = speed_limit_wheel_torque(p, Vec3(0.075, -0.075, 0.075), Om, dt);
+  CHECK(t[0] == Approx(p.J_rw * 0.1 / dt).epsilon(1e-9));   // 0.01911 N m
+  CHECK(t[1] == Approx(-p.J_rw * 0.01 / dt).epsilon(1e-9));  // toward -400
+  CHECK(t[2] == 0.075);                                      // far from the limit: the command
+  CHECK(Om[0] + t[0] / p.J_rw * dt == Approx(p.Omega_max).epsilon(1e-12));
+  const Vec3 back = speed_limit_wheel_torque(p, Vec3(-0.075, 0.075, 0), Om, dt);
+  CHECK(back[0] == -0.075);
+  CHECK(back[1] == 0.075);
+}

@@ -23,9 +23,9 @@ struct Case {
   BodyParams body;
   HeldInputs u;
 };
-void rhs(double, const double* x, double* xdot, void* user) {
+void rhs(double t, const double* x, double* xdot, void* user) {
   auto* c = static_cast<Case*>(user);
-  gyrostat_rhs(c->body, c->u, x, xdot);
+  gyrostat_rhs(c->body, c->u, t, x, xdot);
 }
 Mat3 mission_inertia() {
   Mat3 J;
@@ -115,7 +115,7 @@ TEST_CASE("a wheel torque produces the opposite body torque", "[dynamics]") {
   c.u.tau_rw_b = Vec3(0.05, -0.02, 0.01);
   const double x[10] = {1, 0, 0, 0, 0, 0, 0, 10, 20, 30};
   double xd[10];
-  gyrostat_rhs(c.body, c.u, x, xd);
+  gyrostat_rhs(c.body, c.u, 0.0, x, xd);
   for (int k = 0; k < 3; ++k) {
     // (J_kk - J_rw) dw_k/dt = -tau_k at w = 0 (diagonal J): exact up to rounding
     CHECK(xd[4 + k] == Approx(-c.u.tau_rw_b[k] / (J(k, k) - Jrw)).epsilon(1e-14));
@@ -133,7 +133,7 @@ TEST_CASE("a clamped wheel holds its speed and the momentum balance holds", "[dy
   double x[10];
   initial_state(x);
   double xd[10];
-  gyrostat_rhs(c.body, c.u, x, xd);
+  gyrostat_rhs(c.body, c.u, 0.0, x, xd);
   CHECK(xd[9] == 0.0);
   // dH_b/dt = tau_mtq - w x H regardless of the clamp (the clamp torque is internal)
   const Quat q(x[0], x[1], x[2], x[3]);
@@ -144,7 +144,7 @@ TEST_CASE("a clamped wheel holds its speed and the momentum balance holds", "[dy
   const Vec3 expected = c.u.m_mtq_b.cross(b_b) - w.cross(H);
   for (int k = 0; k < 3; ++k) CHECK(Hdot[k] == Approx(expected[k]).margin(1e-15));
   // the applied motor torque of the clamped wheel is what holds it: J_rw dw_z/dt
-  const Vec3 tau = applied_wheel_torque(c.body, c.u, x);
+  const Vec3 tau = applied_wheel_torque(c.body, c.u, 0.0, x);
   CHECK(tau[2] == Approx(c.body.J_rw * xd[6]).margin(1e-18));
   CHECK(tau[0] == c.u.tau_rw_b[0]);
 }
@@ -154,7 +154,7 @@ TEST_CASE("the attitude part of the right-hand side is the quaternion kinematics
   double x[10];
   initial_state(x);
   double xd[10];
-  gyrostat_rhs(c.body, c.u, x, xd);
+  gyrostat_rhs(c.body, c.u, 0.0, x, xd);
   // finite difference of the exact rotation q(t) = q0 (x) exp(w t / 2) for constant w, central, h = 1e-3 s
   const Quat q0(x[0], x[1], x[2], x[3]);
   const Vec3 w(x[4], x[5], x[6]);

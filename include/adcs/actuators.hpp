@@ -20,8 +20,10 @@ struct WheelParams {
 /// Per-axis clip of a torque command to +-tau_max [1].
 Vec3 clip_wheel_torque(const WheelParams& p, const Vec3& tau_cmd);
 /// The speed limit [2]: a wheel at (or beyond) its limit takes no torque that would push it further; it may be
-/// torqued back at once. Applied after clip_wheel_torque.
-Vec3 speed_limit_wheel_torque(const WheelParams& p, const Vec3& tau, const Vec3& Omega);
+/// torqued back at once. With dt > 0 (the wheel drive's own speed limiter, held for dt): a wheel takes no more
+/// torque toward its limit than brings it there within dt, J_rw (Omega_max - |Omega|) / dt. Applied after
+/// clip_wheel_torque.
+Vec3 speed_limit_wheel_torque(const WheelParams& p, const Vec3& tau, const Vec3& Omega, double dt = 0);
 /// The time from now until the first wheel reaches its speed limit if each kept its present acceleration
 /// Omega_dot, and which wheel; dt = infinity and axis = -1 when none moves toward its limit. Lets the
 /// simulation stop exactly at the limit (it re-predicts from the new state until the gap closes).

@@ -10,7 +10,8 @@
 //   dH_b/dt                  = tau_mtq_b - w x H_b                       (Euler, in the body frame)
 //   J_rw (dOmega_k/dt + dw_k/dt) = tau_rw_k                             (each rotor's absolute axial spin)
 // which gives (J_b - J_rw I) dw/dt = tau_mtq_b - tau_rw_b - w x H_b and dOmega/dt = tau_rw/J_rw - dw/dt.
-// tau_mtq_b = m_mtq_b x (D_b_i(q) b_i): the field follows the attitude inside the step.
+// tau_mtq_b = m_mtq_b x (D_b_i(q) b_i(t)): the field follows the attitude inside the step, and the orbit too:
+// b_i(t) is linear between the values at the segment's ends (the environment of consecutive control samples).
 // Speed limit: a wheel "clamped" at its limit keeps dOmega_k/dt = 0 exactly; its motor torque is then whatever
 // that takes, tau_rw_k = J_rw dw_k/dt, found by solving the coupled linear system with the clamp pattern.
 // Invariants without external torque and with the motors off: D_i_b H_b and the kinetic energy
@@ -39,14 +40,17 @@ struct BodyParams {
 struct HeldInputs {
   Vec3 tau_rw_b = Vec3::Zero();  // N m, motor torques on the rotors (entries of clamped wheels unused)
   Vec3 m_mtq_b = Vec3::Zero();   // A m^2
-  Vec3 b_i = Vec3::Zero();       // T, field in inertial frame at the segment's start
+  Vec3 b_i = Vec3::Zero();       // T, field in inertial frame at t0
+  Vec3 b_i_rate = Vec3::Zero();  // T/s, its rate over the segment: b_i(t) = b_i + (t - t0) b_i_rate
+  double t0 = 0;                 // s, start of the segment
   int clamp_mask = 0;            // bit k set: wheel k held at its speed limit (dOmega_k/dt = 0)
+  Vec3 b_i_at(double t) const { return b_i + (t - t0) * b_i_rate; }
 };
 
-/// The right-hand side. Assumes a finite state; q need not be exactly unit (it is normalised for D_b_i).
-void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, const double* x, double* xdot);
-/// The motor torques actually applied in state x (clamped wheels: J_rw dw_k/dt), N m.
-Vec3 applied_wheel_torque(const BodyParams& p, const HeldInputs& u, const double* x);
+/// The right-hand side at time t. Assumes a finite state; q need not be exactly unit (it is normalised).
+void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot);
+/// The motor torques actually applied in state x at time t (clamped wheels: J_rw dw_k/dt), N m.
+Vec3 applied_wheel_torque(const BodyParams& p, const HeldInputs& u, double t, const double* x);
 
 /// Inertial angular momentum D_i_b H_b (N m s) and kinetic energy T (J) of a state.
 Vec3 inertial_momentum(const BodyParams& p, const double* x);

@@ -70,12 +70,13 @@ struct Summary {
   double t_acq_0p1deg = -1;          // s, same for 0.1 deg
   double t_first_0p01deg = -1;       // s, first time the error falls below 0.01 deg
   double max_point_err_after_acq = -1;  // rad, max error after t_first_0p01deg (-1: never reached)
+  double max_point_err_hold = -1;    // rad, max error from t_first_0p01deg + 600 s on: the settled hold
   double final_point_err = 0;        // rad
   double max_wheel_speed = 0;        // rad/s, max over wheels and time of |Omega|
   double wheel_speed_norm_6h = -1;   // rad/s, |Omega| at t = 6 h (-1 when the run is shorter)
   double wheel_speed_norm_12h = -1;  // rad/s
   double wheel_speed_norm_end = 0;   // rad/s
-  double wheel_saturated_time = 0;   // s, control periods that start with at least one wheel at its speed limit
+  double wheel_saturated_time = 0;   // s, control periods that start with a wheel within 1e-6 of its speed limit
   double max_wheel_torque = 0;       // N m, max |tau_rw| per axis
   double max_dipole = 0;             // A m^2, max |m| per axis
   double h_rw_norm_end = 0;          // N m s

@@ -1,8 +1,9 @@
 // test_simulation.cpp — whole runs through the library (simulation.hpp), against the full 24-h runs.
 //
 // 1. Regression: 2-h runs of both shipped configs reproduce the acquisition times that the full 24-h runs
-//    established (README "Results": 4000 RPM 2477.6 s / 2649.6 s, 6000 RPM 558.2 s / 658.5 s for 1 deg /
-//    0.1 deg). The run is deterministic; the bound of 2 s (20 control steps) allows another compiler's or libm's
+//    established (README "Results": 4000 RPM 2477.7 s / 2649.7 s, 6000 RPM 558.2 s / 658.5 s for 1 deg /
+//    0.1 deg), and the settled hold (from 10 min after the first sample below 0.01 deg) stays far below 0.01 deg
+//    (3.3e-5 deg and 3.6e-5 deg in the full runs; bound 1e-3 deg). The run is deterministic; the bound of 2 s (20 control steps) allows another compiler's or libm's
 //    rounding to shift the saturated tumble slightly.
 // 2. Limits never exceeded (the issue's requirement): wheel speed by at most 1e-9 of the limit, wheel torque
 //    <= 0.075 N m, each coil <= 30 A m^2, at every control sample.
@@ -48,7 +49,7 @@ TEST_CASE("regression: 2-h runs reproduce the acquisition of the full runs", "[s
     const char* name;
     double t1, t01;
   };
-  for (const Ref& r : {Ref{"case4000", 2477.6, 2649.6}, Ref{"case6000", 558.2, 658.5}}) {
+  for (const Ref& r : {Ref{"case4000", 2477.7, 2649.7}, Ref{"case6000", 558.2, 658.5}}) {
     const Scenario sc = scenario(r.name, {"duration_s=7200"});
     NullSink sink;
     const Summary s = run_simulation(sc, igrf(), sink);
@@ -56,6 +57,8 @@ TEST_CASE("regression: 2-h runs reproduce the acquisition of the full runs", "[s
     CHECK(s.t_acq_1deg == Approx(r.t1).margin(2.0));
     CHECK(s.t_acq_0p1deg == Approx(r.t01).margin(2.0));
     CHECK(s.max_point_err_after_acq < units::deg_to_rad(0.01));
+    CHECK(s.max_point_err_hold >= 0);
+    CHECK(s.max_point_err_hold < units::deg_to_rad(1e-3));
     CHECK(s.max_wheel_speed <= sc.wheels.Omega_max * (1 + 1e-9));
     CHECK(s.max_wheel_torque <= sc.wheels.tau_max * (1 + 1e-12));
     CHECK(s.max_dipole <= sc.mtq.m_max);

@@ -1,6 +1,10 @@
 // simulation.cpp — the run loop (see simulation.hpp and STYLE.md "One simulation step").
 #include "adcs/simulation.hpp"
 
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <future>
@@ -23,6 +27,21 @@ namespace adcs {
 namespace {
 
 constexpr double hold_settle = 600;  // s after the first sample below 0.01 deg: the start of the "hold" metric
+
+/// Flush subnormal numbers to zero in this thread while a run lasts. The unloading makes the wheel speeds decay
+/// exponentially for ever (1e-27 RPM after a day); after a few days they would reach the subnormal range, where
+/// x86 arithmetic is ~100x slower (a 30-day run took 110 s instead of 27 s). A value below 2.2e-308 is zero for
+/// any physical purpose here. The previous mode is restored when the run ends.
+class FlushSubnormals {
+ public:
+#if defined(__SSE2__)
+  FlushSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040); }  // FTZ (bit 15) and DAZ (bit 6)
+  ~FlushSubnormals() { _mm_setcsr(saved_); }
+
+ private:
+  unsigned saved_;
+#endif
+};
 
 struct Plant {
   BodyParams body;
@@ -153,6 +172,7 @@ Vec3 sun_direction(const Scenario& sc) { return sun_vector(utc_to_jd(sc.epoch_ut
 Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt,
                        AttitudeController* fsw) {
   const auto wall0 = std::chrono::steady_clock::now();
+  const FlushSubnormals ftz;
   check_scenario(sc);
   {  // the field model must cover the run (the CLI checks this too, with the config's key names)
     const JulianDate j0 = utc_to_jd(sc.epoch_utc);

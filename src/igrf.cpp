@@ -24,6 +24,7 @@
 //      poles, without a special case.
 //   5. Geodetic output: rotate (x, z) back by d [2].
 #include "adcs/igrf.hpp"
+#include "adcs/text.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -58,29 +59,8 @@ constexpr int slot(int n, int m) { return n * (n + 1) / 2 + m; }
 #define SUNSIM_IGRF_UNROLL
 #endif
 
-/// Splits at blanks, tabs and carriage returns.
-std::vector<std::string_view> split_ws(std::string_view s) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
-    std::size_t j = i;
-    while (j < s.size() && !(s[j] == ' ' || s[j] == '\t' || s[j] == '\r')) ++j;
-    if (j > i) out.push_back(s.substr(i, j - i));
-    i = j;
-  }
-  return out;
-}
-
 /// The whole token as a finite decimal number (locale-independent).
-bool parse_number(std::string_view tok, double& v) {
-  if (tok.empty()) return false;
-  const char* first = tok.data();
-  const char* last = tok.data() + tok.size();
-  if (*first == '+') ++first;
-  const auto [ptr, ec] = std::from_chars(first, last, v, std::chars_format::general);
-  return ec == std::errc() && ptr == last && std::isfinite(v);
-}
+bool parse_number(std::string_view tok, double& v) { return parse_double(tok, v) && std::isfinite(v); }
 
 bool parse_int(std::string_view tok, int& v) {
   const char* last = tok.data() + tok.size();
@@ -165,7 +145,7 @@ IgrfModel IgrfModel::parse(const std::string& table, const std::string& path) {
     text.assign(table, pos, eol == std::string::npos ? std::string::npos : eol - pos);
     pos = eol == std::string::npos ? table.size() : eol + 1;
     ++line;
-    const auto tok = split_ws(text);
+    const auto tok = split_blanks(text);
     if (tok.empty() || tok[0].front() == '#') continue;
 
     if (tok[0] == "g/h") {  // the header [2]: epochs and the SV label

@@ -34,6 +34,17 @@ struct NullSink final : SampleSink {
   void on_sample(const Sample&) override {}
 };
 
+/// Largest differences between two runs' samples: pointing error (rad) and wheel speed (rad/s).
+std::pair<double, double> max_differences(const Collect& a, const Collect& b) {
+  REQUIRE(a.rows.size() == b.rows.size());
+  double dp = 0, dw = 0;
+  for (std::size_t i = 0; i < a.rows.size(); ++i) {
+    dp = std::max(dp, std::fabs(a.rows[i].point_err - b.rows[i].point_err));
+    dw = std::max(dw, (a.rows[i].Omega_rw - b.rows[i].Omega_rw).cwiseAbs().maxCoeff());
+  }
+  return {dp, dw};
+}
+
 const IgrfModel& igrf() {
   static const IgrfModel m = IgrfModel::load(src + "/data/igrf13coeffs.txt");  // test fixture, loaded once
   return m;
@@ -103,12 +114,7 @@ TEST_CASE("RK4 and CVODE give the same run", "[simulation][integrator]") {
   Collect ca, cb;
   run_simulation(a, igrf(), ca);
   run_simulation(b, igrf(), cb);
-  REQUIRE(ca.rows.size() == cb.rows.size());
-  double dp = 0, dw = 0;
-  for (std::size_t i = 0; i < ca.rows.size(); ++i) {
-    dp = std::max(dp, std::fabs(ca.rows[i].point_err - cb.rows[i].point_err));
-    dw = std::max(dw, (ca.rows[i].Omega_rw - cb.rows[i].Omega_rw).cwiseAbs().maxCoeff());
-  }
+  const auto [dp, dw] = max_differences(ca, cb);
   INFO("max differences: pointing " << dp << " rad, wheel speed " << dw << " rad/s");
   CHECK(dp > 0);  // two different methods were compared
   // RK4 at 0.1 s is self-converged here (test below: ~4e-11 deg); CVODE at rtol 1e-13, restarted 6000 times,
@@ -154,12 +160,7 @@ TEST_CASE("the shipped integrator set-up is converged", "[simulation][integrator
   Collect ca, cb;
   run_simulation(a, igrf(), ca);
   run_simulation(b, igrf(), cb);
-  REQUIRE(ca.rows.size() == cb.rows.size());
-  double dp = 0, dw = 0;
-  for (std::size_t i = 0; i < ca.rows.size(); ++i) {
-    dp = std::max(dp, std::fabs(ca.rows[i].point_err - cb.rows[i].point_err));
-    dw = std::max(dw, (ca.rows[i].Omega_rw - cb.rows[i].Omega_rw).cwiseAbs().maxCoeff());
-  }
+  const auto [dp, dw] = max_differences(ca, cb);
   INFO("max differences: pointing " << units::rad_to_deg(dp) << " deg, wheel speed " << units::rad_s_to_rpm(dw) << " RPM");
   CHECK(units::rad_to_deg(dp) < 4e-9);
   CHECK(units::rad_s_to_rpm(dw) < 4e-7);

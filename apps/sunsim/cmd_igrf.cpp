@@ -16,6 +16,7 @@
 
 #include "adcs/error.hpp"
 #include "adcs/igrf.hpp"
+#include "adcs/text.hpp"
 #include "commands.hpp"
 
 namespace sunsim {
@@ -26,29 +27,6 @@ struct IgrfOptions {
   std::string model;   // igrf13 | igrf14
   bool sv = false;
 };
-
-std::vector<std::string_view> split_ws(std::string_view s) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
-    std::size_t j = i;
-    while (j < s.size() && !(s[j] == ' ' || s[j] == '\t' || s[j] == '\r')) ++j;
-    if (j > i) out.push_back(s.substr(i, j - i));
-    i = j;
-  }
-  return out;
-}
-
-/// The whole token as a decimal number ("nan"/"inf" parse, and are then refused by synth as out of range).
-bool parse_number(std::string_view tok, double& v) {
-  const char* first = tok.data();
-  const char* last = tok.data() + tok.size();
-  if (first != last && *first == '+') ++first;
-  if (first == last) return false;
-  const auto [ptr, ec] = std::from_chars(first, last, v, std::chars_format::general);
-  return ec == std::errc() && ptr == last;
-}
 
 void append_17g(std::string& out, double v) {
   char buf[40];
@@ -66,11 +44,11 @@ void run_igrf(const IgrfOptions& opt, const Context& ctx) {
   bool warned = false;
   while (std::getline(std::cin, text)) {
     ++line;
-    const auto tok = split_ws(text);
+    const auto tok = adcs::split_blanks(text);
     if (tok.empty() || tok[0].front() == '#') continue;
     double v[5] = {0, 0, 0, 0, 0};
     bool ok = tok.size() == 5;
-    for (std::size_t i = 0; ok && i < 5; ++i) ok = parse_number(tok[i], v[i]);
+    for (std::size_t i = 0; ok && i < 5; ++i) ok = adcs::parse_double(tok[i], v[i]);  // nan/inf: refused by synth as out of range
     if (!ok) {
       std::string shown = text.size() > 200 ? text.substr(0, 200) + "..." : text;
       while (!shown.empty() && (shown.back() == '\r' || shown.back() == '\n')) shown.pop_back();

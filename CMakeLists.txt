@@ -29,6 +29,11 @@ if(SUNSIM_SANITIZE OR SUNSIM_FUZZ)
   set(SUNSIM_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_compile_options(${SUNSIM_SANITIZER_FLAGS})
   add_link_options(${SUNSIM_SANITIZER_FLAGS})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC 12 warns "may be used uninitialized" inside <regex> and <functional> once ASan instruments them (false
+    # positives its manual warns of); the normal build keeps the warning.
+    list(APPEND SUNSIM_WARNINGS -Wno-maybe-uninitialized)
+  endif()
 endif()
 if(SUNSIM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)

@@ -1,7 +1,44 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, builds, runs every test (ctest). Usage: ./test.sh
+# Three passes, each built incrementally in its own folder (a second ./test.sh only re-runs the tests):
+#   1. build/       the suite (Release);
+#   2. build-asan/  the same suite under AddressSanitizer + UndefinedBehaviorSanitizer (SUNSIM_SANITIZE=ON,
+#                   -O1 with assertions on, leaks checked; the CLI tests run the instrumented sunsim);
+#   3. build-fuzz/  a smoke of each libFuzzer harness (fuzz/run.sh TARGET 15: the corpus, then 15 s), if clang++
+#                   is present (scripts/setup.sh installs it).
+# SUNSIM_TEST_QUICK=1 ./test.sh runs pass 1 only (while editing; CI runs all three).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 "$root/scripts/build.sh"
-cd "${SUNSIM_BUILD_DIR:-$root/build}"
-ctest --output-on-failure -j"$(nproc)"
+(cd "${SUNSIM_BUILD_DIR:-$root/build}" && ctest --output-on-failure -j"$(nproc)")
+[ "${SUNSIM_TEST_QUICK:-0}" = 1 ] && exit 0
+
+asan="${SUNSIM_ASAN_BUILD_DIR:-$root/build-asan}"
+SUNSIM_BUILD_DIR="$asan" "$root/scripts/build.sh" -DSUNSIM_SANITIZE=ON -DSUNSIM_BUILD_BENCH=OFF \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
+log="$asan/Testing/test.sh.log"
+mkdir -p "$asan/Testing"
+if (cd "$asan" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --output-on-failure -j"$(nproc)" >"$log" 2>&1); then
+  echo "test.sh: under ASan + UBSan ($asan): $(grep -m1 'tests passed' "$log")"
+else
+  cat "$log" >&2
+  echo "test.sh: the suite failed under ASan + UBSan (log: $log)" >&2
+  exit 1
+fi
+
+if command -v clang++ >/dev/null 2>&1; then
+  for target in config igrf; do
+    log="$(mktemp)"
+    if "$root/fuzz/run.sh" "$target" 15 >"$log" 2>&1; then
+      echo "test.sh: fuzz_$target: $(grep -m1 -o 'Done [0-9]* runs in [0-9]* second(s)' "$log"), nothing found"
+      rm -f "$log"
+    else
+      tail -n 40 "$log" >&2
+      echo "test.sh: fuzz_$target found a problem (log: $log; inputs in build-fuzz/artifacts/$target/)" >&2
+      exit 1
+    fi
+  done
+else
+  echo "test.sh: clang++ not found, fuzz smoke skipped (scripts/setup.sh installs clang)"
+fi

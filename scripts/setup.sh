@@ -12,6 +12,9 @@ packages=(
   catch2               # Catch2 v2 (catch2/catch.hpp)
   libcli11-dev         # command line
   gnuplot-nox          # figures (pngcairo, pdfcairo)
+  clang                # fuzz/run.sh: libFuzzer harnesses (clang 14)
+  libclang-rt-14-dev   # libFuzzer and the sanitizer runtimes of clang 14
+  libomp-dev           # OpenMP for clang: SUNDIALS' CMake package asks for it
 )
 
 missing=()

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -22,8 +23,23 @@ using nlohmann::json;
 namespace {
 
 std::string show(const json& v) {
-  std::string s = v.dump();
+  std::string s = v.dump(-1, ' ', false, json::error_handler_t::replace);  // never throws for a message
   return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
+/// Control characters as \xNN, so that a message stays on one line.
+std::string printable(const std::string& s) {
+  std::string out;
+  for (const unsigned char c : s) {
+    if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
 }
 
 std::string show_num(double v) {
@@ -182,7 +198,7 @@ class ObjectReader {
         const std::size_t d = edit_distance(k, c);
         if (d < bd) bd = d, best = c;
       }
-      std::string msg = key_path(k) + ": unknown key";
+      std::string msg = printable(key_path(k)) + ": unknown key";
       if (!best.empty() && bd <= std::max<std::size_t>(3, k.size() / 3)) msg += "; did you mean \"" + key_path(best) + "\"?";
       std::string list;
       for (const auto& c : known_) list += (list.empty() ? "" : ", ") + c;
@@ -233,7 +249,7 @@ json parse_strict(const std::string& text, const std::string& origin) {
         Level& l = open.back();
         l.key = parsed.get<std::string>();
         if (!l.keys.insert(l.key).second)
-          throw ConfigError(origin + ": " + (l.path.empty() ? l.key : l.path + "." + l.key) +
+          throw ConfigError(origin + ": " + printable(l.path.empty() ? l.key : l.path + "." + l.key) +
                             ": duplicate key (given twice in the same object; give it once)");
         break;
       }
@@ -261,30 +277,34 @@ json parse_json(const std::string& text, const std::string& origin) {
 }
 
 void apply_override(json& root, const std::string& assignment) {
+  try {  // keys and values end up in the config, which is JSON: UTF-8 text only
+    (void)json(assignment).dump();
+  } catch (const json::exception&) {
+    throw ConfigError("--set \"" + printable(assignment) + "\": not valid UTF-8 text");
+  }
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw ConfigError("--set \"" + assignment + "\": expected key.path=value, e.g. wheels.max_speed_rpm=6000");
+    throw ConfigError("--set \"" + printable(assignment) +
+                      "\": expected key.path=value, e.g. wheels.max_speed_rpm=6000");
   const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   json value;
   try {
-    value = parse_strict(text, "--set \"" + assignment + "\"");
+    value = parse_strict(text, "--set \"" + printable(assignment) + "\"");
   } catch (const json::out_of_range& e) {
-    throw ConfigError("--set \"" + assignment + "\": " + json_reason(e));
+    throw ConfigError("--set \"" + printable(assignment) + "\": " + json_reason(e));
   } catch (const json::exception&) {
     value = text;  // a bare word is a string
-    try {
-      (void)value.dump();
-    } catch (const json::exception&) {
-      throw ConfigError("--set \"" + assignment + "\": the value is not valid UTF-8 text");
-    }
   }
   json* node = &root;
   std::size_t start = 0;
   for (;;) {
     const auto dot = path.find('.', start);
     const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (key.empty()) throw ConfigError("--set \"" + assignment + "\": empty key in the path \"" + path + "\"");
-    if (!node->is_object()) throw ConfigError("--set \"" + assignment + "\": \"" + path + "\" goes through a non-object");
+    if (key.empty())
+      throw ConfigError("--set \"" + printable(assignment) + "\": empty key in the path \"" + printable(path) + "\"");
+    if (!node->is_object())
+      throw ConfigError("--set \"" + printable(assignment) + "\": \"" + printable(path) +
+                        "\" goes through a non-object");
     if (dot == std::string::npos) {
       (*node)[key] = value;
       return;
@@ -320,6 +340,8 @@ void check_inertia(const Mat3& J, const std::string& key) {
 RunConfig parse_run_config(const std::string& text, const std::string& origin,
                            const std::vector<std::string>& overrides, const std::string& data_dir) {
   json root = parse_json(text, origin);
+  if (!root.is_object())  // before the overrides, which would otherwise be blamed
+    throw ConfigError(origin + ": the config: " + show(root) + " is not allowed; must be a JSON object");
   for (const auto& o : overrides) apply_override(root, o);
   RunConfig rc;
   Scenario& sc = rc.scenario;
@@ -337,7 +359,8 @@ RunConfig parse_run_config(const std::string& text, const std::string& origin,
                           sc.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
                                                     "0123456789._-") == std::string::npos;
     if (!portable)
-      throw ConfigError("name: \"" + (sc.name.size() > 60 ? sc.name.substr(0, 57) + "..." : sc.name) + "\"" +
+      throw ConfigError("name: \"" + printable(sc.name.size() > 60 ? sc.name.substr(0, 57) + "..." : sc.name) +
+                        "\"" +
                         (named ? "" : " (taken from the file name)") +
                         " is not allowed; must be 1 to 100 of A-Z a-z 0-9 . _ - (a portable file name), not "
                         "starting with '.' or '-'" + (named ? "" : "; set \"name\" in the config"));
@@ -484,6 +507,7 @@ std::string summary_to_json(const Summary& s, const Scenario& sc) {
   j["t_acq_0p1deg_s"] = s.t_acq_0p1deg;
   j["t_first_0p01deg_s"] = s.t_first_0p01deg;
   j["max_point_err_after_acq_deg"] = deg(s.max_point_err_after_acq);
+  j["max_point_err_hold_deg"] = deg(s.max_point_err_hold);
   j["final_point_err_deg"] = deg(s.final_point_err);
   j["max_wheel_rpm"] = rpm(s.max_wheel_speed);
   j["wheel_limit_rpm"] = rpm(sc.wheels.Omega_max);

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <vector>
 
@@ -72,6 +73,13 @@ int sundials_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* data) {
   return 0;
 }
 
+/// The text of a SUNDIALS return flag: *GetReturnFlagName returns a malloc'd string that the caller frees.
+std::string flag_name(char* name) {
+  std::string s = name ? name : "unknown flag";
+  std::free(name);
+  return s;
+}
+
 std::string at_time(double t) {
   std::ostringstream os;
   os.precision(10);
@@ -128,7 +136,7 @@ class CvodeIntegrator final : public Integrator {
       const int flag = CVode(mem_, t1, y_, &tret, CV_NORMAL);
       if (flag < 0) {
         throw NumericalError("CVODE failed at " + at_time(tret) + " (integrating to " + at_time(t1) + "): " +
-                             CVodeGetReturnFlagName(flag));
+                             flag_name(CVodeGetReturnFlagName(flag)));
       }
       t_ = t1;
     }
@@ -142,7 +150,8 @@ class CvodeIntegrator final : public Integrator {
 
  private:
   void check(int flag, const char* what) {
-    if (flag < 0) throw NumericalError(std::string("CVODE: ") + what + " failed: " + CVodeGetReturnFlagName(flag));
+    if (flag < 0)
+      throw NumericalError(std::string("CVODE: ") + what + " failed: " + flag_name(CVodeGetReturnFlagName(flag)));
   }
   IntegratorSettings s_;
   int n_;
@@ -220,7 +229,7 @@ class ErkIntegrator final : public Integrator {
       const int flag = ERKStepEvolve(mem_, t1, y_, &tret, ARK_NORMAL);
       if (flag < 0)
         throw NumericalError("ARKODE failed at " + at_time(tret) + " (integrating to " + at_time(t1) +
-                             "): " + ERKStepGetReturnFlagName(flag));
+                             "): " + flag_name(ERKStepGetReturnFlagName(flag)));
       const double* y = N_VGetArrayPointer(y_);
       for (int i = 0; i < n_; ++i)  // a fixed step has no error test to notice a NaN
         if (!std::isfinite(y[i]))
@@ -238,7 +247,8 @@ class ErkIntegrator final : public Integrator {
 
  private:
   void check(int flag, const char* what) {
-    if (flag < 0) throw NumericalError(std::string("ARKODE: ") + what + " failed: " + ERKStepGetReturnFlagName(flag));
+    if (flag < 0)
+      throw NumericalError(std::string("ARKODE: ") + what + " failed: " + flag_name(ERKStepGetReturnFlagName(flag)));
   }
   int n_;
   Callback cb_;

@@ -1,4 +1,5 @@
 // cmd_run.cpp — `sunsim run --config FILE`: one simulation run, its CSV, summary JSON and resolved config.
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -101,6 +102,20 @@ std::string acq_text(double t) {
   return buf;
 }
 
+/// A run whose CSV cannot fit is refused before it starts: 400 bytes a row is below any real row (~800).
+void check_free_space(const std::string& dir, const adcs::Scenario& sc) {
+  struct statvfs fs {};
+  if (::statvfs(dir.c_str(), &fs) != 0) return;  // unknown: the writes will tell
+  const double rows = std::floor(sc.duration / sc.output_dt) + 2;
+  const double need = rows * 400.0, avail = static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
+  if (need > avail) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the CSV needs at least %.3g MB (%.0f rows), only %.3g MB are free", need / 1e6,
+                  rows, avail / 1e6);
+    throw adcs::IoError("output folder \"" + dir + "\": " + buf + " (a longer output_interval_s writes fewer rows)");
+  }
+}
+
 std::string year_text(double y) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4f", y);
@@ -162,7 +177,13 @@ void run_to_files(const adcs::RunConfig& rc, const adcs::IgrfModel& igrf, const 
 void execute(const RunOpts& o, Context& ctx) {
   // --output-dir is an override of output_dir like --set, so the resolved config echoes where the run went
   std::vector<std::string> sets = o.sets;
-  if (o.output_dir_opt && o.output_dir_opt->count() > 0) sets.push_back("output_dir=" + nlohmann::json(o.output_dir).dump());
+  if (o.output_dir_opt && o.output_dir_opt->count() > 0) {
+    try {
+      sets.push_back("output_dir=" + nlohmann::json(o.output_dir).dump());
+    } catch (const nlohmann::json::exception&) {  // the resolved config is JSON: the path must be UTF-8 text
+      throw adcs::ConfigError("--output-dir \"" + o.output_dir + "\": not valid UTF-8 text");
+    }
+  }
   adcs::RunConfig rc = load_config_arg(o.config, sets, ctx.data_dir);  // "-": stdin
   if (o.print_config) {
     std::cout << rc.resolved_json;
@@ -191,6 +212,7 @@ void execute(const RunOpts& o, Context& ctx) {
   std::signal(SIGTERM, on_signal);
   const bool created = ensure_output_dir(rc.output_dir);
   try {
+    check_free_space(rc.output_dir, sc);
     run_to_files(rc, igrf, ctx);
   } catch (const adcs::Interrupted& e) {
     if (created) ::rmdir(rc.output_dir.c_str());  // only if empty
@@ -214,8 +236,9 @@ void add_run_command(CLI::App& app, Context& ctx) {
   o->output_dir_opt =
       sub->add_option("-o,--output-dir", o->output_dir,
                       "Output folder (overrides the config's output_dir); created if missing when its parent exists")
-          ->check(CLI::Validator([](std::string& v) { return v.empty() ? std::string("must not be empty") : std::string(); },
-                                 "DIR", "non-empty"));
+          ->check(CLI::Validator(
+              [](std::string& v) { return v.empty() ? std::string("must not be empty") : std::string(); }, "DIR",
+              "non-empty"));
   sub->add_option("--set", o->sets, "Override a config key: key.path=value (JSON value), repeatable");
   sub->add_flag("--print-config", o->print_config, "Print the resolved config (defaults filled in) and exit");
   sub->callback([o, &ctx] { execute(*o, ctx); });

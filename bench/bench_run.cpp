@@ -44,8 +44,9 @@ int main(int argc, char** argv) {
   const std::string duration = argc > 2 ? argv[2] : "86400";
   const std::string src = SUNSIM_SOURCE_DIR;
   const std::string config = src + "/configs/case4000.json";
-  char tmpl[] = "/tmp/sunsim_bench_XXXXXX";
-  const std::string dir = ::mkdtemp(tmpl);
+  const char* tmp = std::getenv("TMPDIR");
+  std::string tmpl = std::string(tmp && *tmp ? tmp : "/tmp") + "/sunsim_bench_XXXXXX";
+  const std::string dir = ::mkdtemp(tmpl.data());
 
   std::vector<double> setup, sim, with_csv, igrf_us, rhs_ns;
   long steps = 0;

@@ -23,9 +23,11 @@ inline std::string slurp(const std::string& path) {
   return ss.str();
 }
 
+/// A new empty folder under $TMPDIR (or /tmp).
 inline std::string make_temp_dir() {
-  char tmpl[] = "/tmp/sunsim_test_XXXXXX";
-  const char* d = ::mkdtemp(tmpl);
+  const char* base = std::getenv("TMPDIR");
+  std::string tmpl = std::string(base && *base ? base : "/tmp") + "/sunsim_test_XXXXXX";
+  const char* d = ::mkdtemp(tmpl.data());
   return d ? d : "";
 }
 

@@ -13,15 +13,13 @@
 #include <unistd.h>
 
 #include "adcs/output.hpp"
+#include "cli_util.hpp"
 
 using namespace adcs;
 
 namespace {
-bool exists(const std::string& p) { return ::access(p.c_str(), F_OK) == 0; }
-std::string tmpdir() {
-  char tmpl[] = "/tmp/sunsim_test_XXXXXX";
-  return ::mkdtemp(tmpl);
-}
+bool exists(const std::string& p) { return testutil::file_exists(p); }
+std::string tmpdir() { return testutil::make_temp_dir(); }
 }  // namespace
 
 TEST_CASE("numbers round-trip a double", "[output]") {

@@ -34,14 +34,7 @@ namespace {
 const double deg = units::deg;
 
 JulianDate jd_of(int y, int mo, int d, int h = 0, int mi = 0, double s = 0.0) {
-  UtcCalendar u;
-  u.year = y;
-  u.month = mo;
-  u.day = d;
-  u.hour = h;
-  u.minute = mi;
-  u.second = s;
-  return utc_to_jd(u);
+  return utc_to_jd(UtcCalendar{y, mo, d, h, mi, s});
 }
 
 double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }

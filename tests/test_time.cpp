@@ -40,14 +40,7 @@ using namespace adcs;
 
 namespace {
 UtcCalendar cal(int y, int mo, int d, int h = 0, int mi = 0, double s = 0.0) {
-  UtcCalendar u;
-  u.year = y;
-  u.month = mo;
-  u.day = d;
-  u.hour = h;
-  u.minute = mi;
-  u.second = s;
-  return u;
+  return UtcCalendar{y, mo, d, h, mi, s};
 }
 // Seconds between two two-part dates, without forming the 2.4e6-day single doubles.
 // (The two differences are scaled separately: adding them first would round the fraction to the ulp of the

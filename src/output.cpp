@@ -146,7 +146,6 @@ void CsvWriter::hand_off() {
 
 void CsvWriter::on_sample(const Sample& s) {
   pending_.push_back(s);
-  ++rows_;
   if (pending_.size() >= batch_rows) hand_off();
 }
 

@@ -53,7 +53,6 @@ class CsvWriter final : public SampleSink {
   CsvWriter& operator=(const CsvWriter&) = delete;
   void on_sample(const Sample& s) override;  // rethrows a write error of the formatting thread (IoError)
   void commit();  // writes what is pending, then renames; throws IoError
-  long rows() const { return rows_; }
 
  private:
   void hand_off();
@@ -69,7 +68,6 @@ class CsvWriter final : public SampleSink {
   std::mutex mutex_;
   std::condition_variable cv_;
   std::thread writer_;
-  long rows_ = 0;
 };
 
 /// Shortest round-trip decimal text of a double.

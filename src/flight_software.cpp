@@ -8,11 +8,18 @@ namespace adcs {
 
 ModedFlightSoftware::ModedFlightSoftware(const ModeParams& p, const ControllerParams& c, const WheelParams& w,
                                          const MtqParams& m)
-    : p_(p), manager_(p), law_(c, w, m), bdot_(BdotParams{p.bdot_gain, m.m_max}), est_(std::make_unique<modes::SunEstimate>()) {}
+    : p_(p), w_(w), manager_(p), law_(c, w, m), bdot_(BdotParams{p.bdot_gain, m.m_max}), est_(std::make_unique<modes::SunEstimate>()) {}
 
 ModedFlightSoftware::~ModedFlightSoftware() = default;
 
 Commands ModedFlightSoftware::step(const SensorReadings& y) {
+  Commands c = fly(y);
+  // the wheels idle in the coils-only DETUMBLE: nothing to compensate there
+  if (manager_.mode() == Mode::detumble && !p_.detumble_wheels) return c;
+  return modes::add_friction_feedforward(c, p_, w_, y);
+}
+
+Commands ModedFlightSoftware::fly(const SensorReadings& y) {
   const double dt = first_ ? 0.0 : y.t - t_prev_;
   const Vec3 w_mean = 0.5 * (w_prev_ + y.w_b_bi);
   first_ = false;
@@ -24,7 +31,7 @@ Commands ModedFlightSoftware::step(const SensorReadings& y) {
   switch (m) {
     case Mode::detumble:
       if (y.sun_valid) est_->measure(y.s_b, dt, 0); else if (est_->have) est_->propagate(w_mean, dt);
-      return modes::detumble(bdot_, y);
+      return p_.detumble_wheels ? modes::detumble_with_wheels(law_, y) : modes::detumble(bdot_, y);
     case Mode::sun_search:
       if (y.sun_valid) est_->measure(y.s_b, dt, 0); else if (est_->have) est_->propagate(w_mean, dt);
       return modes::sun_search(law_, p_, y);

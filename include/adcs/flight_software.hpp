@@ -26,7 +26,9 @@ class ModedFlightSoftware final : public AttitudeController {
   const std::vector<ModeTransition>& transitions() const { return manager_.transitions(); }
 
  private:
+  Commands fly(const SensorReadings& y);  // the present mode's commands
   ModeParams p_;
+  WheelParams w_;
   ModeManager manager_;
   SunPointingController law_;
   Bdot bdot_;

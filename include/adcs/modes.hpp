@@ -5,7 +5,11 @@
 //   (2014) Sec. 7.2 (pointing), Sec. 3.1 (propagating a direction with the gyro); [3] the environment and hardware
 //   issues of sunsim (the modes' definitions).
 // Modes (the integers are the CSV's `mode` column: `# modes = 0:DETUMBLE 1:SUN_SEARCH 2:SUN_POINTING 3:ECLIPSE`):
-//   DETUMBLE      B-dot on the coils, wheels idle, until |w| stays below detumble_exit_rate for `dwell`;
+//   DETUMBLE      B-dot on the coils, wheels idle, until |w| stays below detumble_exit_rate for `dwell`; or, with
+//                 detumble_wheels, a momentum-exchange detumble: the wheels take the body's rate (the law's rate
+//                 loop toward w = 0, within their torque and speed limits) while the coils unload the wheels (the
+//                 law's unloading): the body stops as soon as its momentum fits in the wheels, and the coils then
+//                 work on a body at rest, whose field turns slowly (issue 11: 0.9 orbit instead of 3.5);
 //   SUN_SEARCH    in light but with no Sun vector: turn at search_rate about search_axis (perpendicular to +X)
 //                 on the wheels, unloading on, until a Sun vector is valid for `confirm`;
 //   SUN_POINTING  the assignment's law on the measured Sun vector, low-passed with time constant sun_filter_tau,
@@ -13,6 +17,11 @@
 //   ECLIPSE       no light: hold on the last measured Sun vector propagated with the gyro (it drifts with the
 //                 gyro's bias: |b| t over the eclipse), unloading on; back to pointing when a Sun vector is valid
 //                 for `confirm`.
+// Wheel friction feed-forward (friction_ff_*): in every mode that drives the wheels, the software adds its model
+//   of the bearing friction at the tachometer's speed to the wheel torque command (wheel_model.hpp's form,
+//   f = c tanh(Omega / Omega_s) + b Omega), so that the body feels the torque the law asked for; the limits are
+//   applied again after it. Without it the Coulomb torque (2 mN m per wheel) is a body disturbance that the
+//   proportional law holds against with an offset of about sqrt(3) c / kp (0.66 deg for the realistic wheel).
 // Transitions: a condition must hold for its persistence (confirm for the Sun, dwell for the rate), and a mode is
 //   kept at least min_dwell before it may be left; the rate thresholds have hysteresis (enter above
 //   detumble_enter_rate, leave below detumble_exit_rate). Every transition is recorded with its time and reason.
@@ -40,7 +49,12 @@ struct ModeParams {
   double search_rate = 0.5 * 3.14159265358979323846 / 180;  // rad/s, the Sun search's turn rate
   Vec3 search_axis = Vec3::UnitZ();     // unit, perpendicular to +X
   double sun_filter_tau = 0;            // s, low-pass of the measured Sun vector in SUN_POINTING (0: none)
+  bool detumble_wheels = false;         // modes.detumble_wheels: DETUMBLE with the wheels (momentum exchange)
+  double friction_ff_coulomb = 0;       // N m, modes.friction_ff_coulomb_Nm: the software's Coulomb friction (0: none)
+  double friction_ff_viscous = 0;       // N m s/rad, modes.friction_ff_viscous_Nms_rad
+  double friction_ff_smoothing = 10 * 2 * 3.14159265358979323846 / 60;  // rad/s, modes.friction_ff_smoothing_rpm
   double bdot_gain = 0;                 // N m s, the B-dot gain k_w of bdot.hpp (0: its gain rule, resolved by the run)
+  bool friction_ff() const { return friction_ff_coulomb > 0 || friction_ff_viscous > 0; }
   void validate() const;                // ConfigError naming the key path
 };
 

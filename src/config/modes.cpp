@@ -19,6 +19,10 @@ void read_modes(ObjectReader& o, Scenario& sc) {
   const Vec3 z = Vec3::UnitZ();
   m.search_axis = o.vec3("search_axis", -1, 1, "a unit vector perpendicular to +X", &z);
   m.sun_filter_tau = o.number("sun_filter_tau_s", 0, 600, "s in [0, 600]", 0.0);
+  m.detumble_wheels = o.boolean("detumble_wheels", false);
+  m.friction_ff_coulomb = o.number("friction_ff_coulomb_Nm", 0, 1, "N m in [0, 1]", 0.0);
+  m.friction_ff_viscous = o.number("friction_ff_viscous_Nms_rad", 0, 1, "N m s/rad in [0, 1]", 0.0);
+  m.friction_ff_smoothing = units::rpm_to_rad_s(o.number("friction_ff_smoothing_rpm", 0, 1000, "RPM in (0, 1000]", 10.0, true));
   m.bdot_gain = o.number("bdot_gain_Nms", 0, 1e12, "N m s in [0, 1e12] (0: Avanzini & Giulietti's rule)", 0.0);
   o.finish();
   if (m.detumble_enter_rate <= m.detumble_exit_rate)

@@ -47,6 +47,12 @@ void ModeParams::validate() const {
     throw ConfigError("modes.search_axis: must be a unit vector perpendicular to +X (its x component 0)");
   if (!(sun_filter_tau >= 0 && std::isfinite(sun_filter_tau))) bad("modes.sun_filter_tau_s", sun_filter_tau, "must be >= 0");
   if (!(bdot_gain >= 0 && std::isfinite(bdot_gain))) bad("modes.bdot_gain_Nms", bdot_gain, "must be >= 0");
+  if (!(friction_ff_coulomb >= 0 && std::isfinite(friction_ff_coulomb)))
+    bad("modes.friction_ff_coulomb_Nm", friction_ff_coulomb, "must be >= 0");
+  if (!(friction_ff_viscous >= 0 && std::isfinite(friction_ff_viscous)))
+    bad("modes.friction_ff_viscous_Nms_rad", friction_ff_viscous, "must be >= 0");
+  if (!(friction_ff_smoothing > 0 && std::isfinite(friction_ff_smoothing)))
+    bad("modes.friction_ff_smoothing_rpm", friction_ff_smoothing * 60 / (2 * 3.14159265358979323846), "must be > 0");
 }
 
 ModeManager::ModeManager(const ModeParams& p) : p_(p), mode_(p.initial) { p_.validate(); }

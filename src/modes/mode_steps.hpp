@@ -19,6 +19,9 @@ struct SunEstimate {
 };
 
 Commands detumble(Bdot& bdot, const SensorReadings& y);
+Commands detumble_with_wheels(const SunPointingController& law, const SensorReadings& y);
+/// The wheel-friction feed-forward of modes.hpp on commands `c` (the tachometer speeds y.Omega_rw), limits again.
+Commands add_friction_feedforward(Commands c, const ModeParams& p, const WheelParams& w, const SensorReadings& y);
 Commands sun_search(const SunPointingController& law, const ModeParams& p, const SensorReadings& y);
 Commands sun_pointing(const SunPointingController& law, const ModeParams& p, SunEstimate& est, double dt,
                       const SensorReadings& y);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, runs both cases of the assignment (4000 and 6000 RPM, 24 h
 # each) and the 4000 RPM case in the real environment (case4000_env: SGP4, moving Sun, eclipses, disturbance
-# torques), in parallel, then makes the figures and the reports (report.md, and report.html: the interactive one).
+# torques) and the realistic run (realistic4000: real sensors and actuators, the flight-software modes from a
+# 3 deg/s tumble), in parallel, then makes the figures and the reports (report.md, and report.html: the interactive one).
 # Everything lands in out/ (or OUTDIR, relative to the current folder; the reports name it as given).
 # Usage: ./run.sh [--campaigns] [OUTDIR]
 #   --campaigns  also runs configs/campaign_acq4000.json (1000 24-h cases) and configs/sweep_gains.json (128),
@@ -21,7 +22,7 @@ fi
 mkdir -p "$out"
 start=$(date +%s.%N)
 pids=()
-for c in case4000 case6000 case4000_env; do
+for c in case4000 case6000 case4000_env realistic4000; do
   "$sunsim" run --config "$root/configs/$c.json" --output-dir "$out" &
   pids+=($!)
 done
@@ -29,8 +30,9 @@ status=0
 for p in "${pids[@]}"; do wait "$p" || status=$?; done
 [ "$status" -eq 0 ] || { echo "run.sh: a simulation failed (exit $status)" >&2; exit "$status"; }
 if [ -x "$root/scripts/plot.sh" ]; then
-  "$root/scripts/plot.sh" "$out" case4000 case6000 case4000_env
-  "$sunsim" report --dir "$out" --runs case4000,case6000,case4000_env --html
+  "$root/scripts/plot.sh" "$out" case4000 case6000 case4000_env realistic4000
+  "$root/scripts/plot_modes.sh" "$out" realistic4000
+  "$sunsim" report --dir "$out" --runs case4000,case6000,case4000_env,realistic4000 --html
 fi
 if [ "$campaigns" = 1 ]; then
   for c in campaign_acq4000 sweep_gains; do

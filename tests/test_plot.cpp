@@ -244,3 +244,44 @@ TEST_CASE("plot.sh and sunsim report fail clearly on missing inputs", "[plot]") 
     CHECK_FALSE(testutil::file_exists(tmp.path + "/report.md"));
   }
 }
+
+TEST_CASE("plot_modes.sh draws the modes figures of a realistic run and sunsim report adds its section", "[plot]") {
+  TempDir tmp;
+  REQUIRE(!tmp.path.empty());
+  const std::string dir = tmp.path;
+  short_run("realistic4000", dir, 1800);  // DETUMBLE all along: one mode, the momentum falling
+  short_run("case4000", dir, 600);        // no modes
+  const std::string plot = std::string(SUNSIM_SOURCE_DIR) + "/scripts/plot_modes.sh";
+  const auto p = run_shell(q(plot) + " " + q(dir) + " realistic4000", dir);
+  INFO("plot_modes.sh stderr:\n" << p.err);
+  REQUIRE(p.status == 0);
+  for (const char* f : {"fig19_modes", "fig20_sensors", "fig21_momentum_bound"}) {
+    const std::string base = dir + "/figures/realistic4000/" + f;
+    INFO(base);
+    CHECK(starts_with(base + ".png", "\x89PNG\r\n\x1a\n"));
+    CHECK(starts_with(base + ".pdf", "%PDF-"));
+    CHECK(fs::file_size(base + ".png") > 10000);
+  }
+  // a run without modes is refused by name; so is a CSV without a column it needs
+  const auto no_modes = run_shell(q(plot) + " " + q(dir) + " case4000", dir);
+  CHECK(no_modes.status != 0);
+  CHECK(no_modes.err.find("has no flight-software modes") != std::string::npos);
+  const auto cut = run_shell("sed '/^t_s,/ s/,meas_b_b_z_nT,/,meas_b_b_q_nT,/' " + q(dir + "/realistic4000.csv") + " > " +
+                                 q(dir + "/cut.csv") + " && cp " + q(dir + "/realistic4000.config.json") + " " +
+                                 q(dir + "/cut.config.json"),
+                             dir);
+  REQUIRE(cut.status == 0);
+  const auto bad = run_shell(q(plot) + " " + q(dir) + " cut", dir);
+  CHECK(bad.status != 0);
+  CHECK(bad.err.find("missing column \"meas_b_b_z_nT\"") != std::string::npos);
+
+  const auto r = testutil::run_sunsim("report --dir " + q(dir) + " --runs case4000,realistic4000 --quiet");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const std::string md = slurp(dir + "/report.md");
+  CHECK(md.find("### Flight-software modes: realistic4000") != std::string::npos);
+  CHECK(md.find("### Flight-software modes: case4000") == std::string::npos);
+  CHECK(md.find("| detumbled (end of DETUMBLE) | -1.0 s") != std::string::npos);  // still detumbling at 1800 s
+  CHECK(md.find("(figures/realistic4000/fig21_momentum_bound.png)") != std::string::npos);
+  CHECK(md.find("fig21_momentum_bound.pdf) — **figure missing") == std::string::npos);
+}

@@ -26,6 +26,7 @@
 #include "adcs/units.hpp"
 #include "commands.hpp"
 #include "report_html.hpp"
+#include "report_modes.hpp"
 
 namespace sunsim {
 namespace {
@@ -440,6 +441,8 @@ void execute(const ReportOpts& o, const Context& ctx) {
     for (const auto& r : runs)
       figure(md, dir / "figures" / r.name / (std::string(f.file) + ".png"), "Fig. " + std::to_string(n) + ", " + r.name);
   }
+  for (const auto& r : runs)
+    if (runs_modes(r.config)) modes_section(md, r.name, r.summary, r.config, dir / "figures" / r.name, figure);
   if (runs.size() >= 2) {
     md << "### Comparison of the runs\n\n";
     for (const auto& f : compare_figures) {

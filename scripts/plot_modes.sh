@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# plot_modes.sh — the figures of a run flown by the flight-software modes (modes.enabled: the CSV's `mode` and
+# `meas_*` columns), PNG (pngcairo) and PDF (pdfcairo), beside plot.sh's figures.
+#
+# Usage:  scripts/plot_modes.sh OUTDIR NAME
+#   reads   OUTDIR/NAME.csv (columns addressed by header name), OUTDIR/NAME.config.json (inertia, wheels, coils,
+#           the magnetometer's duty cycle: fig21)
+#   writes  OUTDIR/figures/NAME/
+#     fig19_modes           the mode timeline with the eclipses shaded, the body rate |w| (truth and gyro, log) and
+#                           the wheel-speed norm
+#     fig20_sensors         measured against true: the Sun vector's angle error (when valid), the gyro's error per
+#                           axis (deg/h), the magnetometer's error per axis (nT)
+#     fig21_momentum_bound  |H| = |J w + J_rw Omega| of the run against what the coils could remove at best,
+#                           |H0| - int sqrt(3) m_eff |b| dt (every coil saturated and perpendicular to the field),
+#                           and along the run's own H, |H0| - int sqrt(3) m_eff |b x H/|H|| dt (only the field's part
+#                           across H can act on it: the run's field-momentum geometry),
+#                           and the wheels' capacity (one wheel J_rw Omega_max; three along the diagonal, sqrt 3 x)
+# Every row is used for the timeline and the bound; the time series are decimated to at most 20 000 rows.
+set -euo pipefail
+prog=plot_modes.sh
+[ $# -eq 2 ] || { echo "usage: $0 OUTDIR NAME" >&2; exit 2; }
+out=${1%/}; name=$2
+csv="$out/$name.csv"; cfg="$out/$name.config.json"
+for f in "$csv" "$cfg"; do [ -r "$f" ] || { echo "$prog: error: $f not found" >&2; exit 1; }; done
+header=$(grep -m 1 -v '^#' "$csv" | tr -d '\r')
+need=(t_s mode sun_fraction sun_valid w_b_bi_x_rad_s w_b_bi_y_rad_s w_b_bi_z_rad_s meas_w_b_bi_x_rad_s
+      meas_w_b_bi_y_rad_s meas_w_b_bi_z_rad_s s_b_x s_b_y s_b_z meas_s_b_x meas_s_b_y meas_s_b_z b_b_x_nT b_b_y_nT
+      b_b_z_nT meas_b_b_x_nT meas_b_b_y_nT meas_b_b_z_nT b_norm_nT Omega_rw_x_rpm Omega_rw_y_rpm Omega_rw_z_rpm)
+for c in "${need[@]}"; do
+  grep -q "\(^\|,\)$c\(,\|$\)" <<<"$header" || { echo "$prog: error: $csv: missing column \"$c\"" >&2; exit 1; }
+done
+if ! tr -d ' \n\r\t' <"$cfg" | grep -o '"modes":{[^}]*}' | grep -q '"enabled":true'; then
+  echo "$prog: error: run \"$name\" has no flight-software modes (modes.enabled is false in $cfg)" >&2
+  exit 1
+fi
+# the config's numbers (json: "key": value, first occurrence)
+num() { tr -d ' \n\r\t' <"$cfg" | grep -o "\"$1\":[-0-9.eE+]*" | head -n 1 | cut -d: -f2; }
+J=$(tr -d ' \n\r\t' <"$cfg" | grep -o '"inertia_kg_m2":\[[][0-9.eE+,-]*\]' | head -n 1 | sed 's/^[^:]*://; s/[][]//g; s/,/ /g')
+jrw=$(num rotor_inertia_kg_m2); wmax=$(num max_speed_rpm); mmax=$(num max_dipole_Am2); off=$(num duty_off_fraction)
+[ "$(wc -w <<<"$J")" -eq 9 ] && [ -n "$jrw" ] && [ -n "$wmax" ] && [ -n "$mmax" ] ||
+  { echo "$prog: error: $cfg: no spacecraft.inertia_kg_m2, wheels.rotor_inertia_kg_m2, max_speed_rpm or max_dipole_Am2" >&2; exit 1; }
+off=${off:-0}
+fig="$out/figures/$name"; mkdir -p "$fig"
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/sunsim-modes.XXXXXX"); trap 'rm -rf "$tmp"' EXIT
+rows=$(grep -c -v '^#' "$csv"); dec=$(( (rows + 19999) / 20000 ))
+# one pass: series.dat (decimated), modes.dat (mode intervals), ecl.dat (shadow intervals), bound.dat (decimated)
+awk -F, -v dec="$dec" -v J="$J" -v jrw="$jrw" -v wmax="$wmax" -v mmax="$mmax" -v off="$off" -v d="$tmp" '
+  /^#/ { next }
+  !h { h = 1; for (i = 1; i <= NF; ++i) c[$i] = i; split(J, j, " "); pi = atan2(0, -1)
+       meff = mmax * (1 - off); rpm = pi / 30; tr = tb = tg = -1; next }
+  { t = $c["t_s"]; m = $c["mode"] + 0; lit = ($c["sun_fraction"] >= 1)
+    wx = $c["w_b_bi_x_rad_s"]; wy = $c["w_b_bi_y_rad_s"]; wz = $c["w_b_bi_z_rad_s"]
+    ox = $c["Omega_rw_x_rpm"] * rpm; oy = $c["Omega_rw_y_rpm"] * rpm; oz = $c["Omega_rw_z_rpm"] * rpm
+    hx = j[1] * wx + j[2] * wy + j[3] * wz + jrw * ox
+    hy = j[4] * wx + j[5] * wy + j[6] * wz + jrw * oy
+    hz = j[7] * wx + j[8] * wy + j[9] * wz + jrw * oz
+    H = sqrt(hx * hx + hy * hy + hz * hz)
+    bx = $c["b_b_x_nT"] * 1e-9; by = $c["b_b_y_nT"] * 1e-9; bz = $c["b_b_z_nT"] * 1e-9
+    cx = by * hz - bz * hy; cy = bz * hx - bx * hz; cz = bx * hy - by * hx
+    bxh = (H > 0 ? sqrt(cx * cx + cy * cy + cz * cz) / H : 0)   # |b x H/|H||, T
+    if (n == 0) { m0 = m; t0m = t; e0 = -1; H0 = H }
+    else {
+      cum += sqrt(3) * meff * 0.5 * (bprev + $c["b_norm_nT"] * 1e-9) * (t - tprev)
+      cum2 += sqrt(3) * meff * 0.5 * (xprev + bxh) * (t - tprev)
+      if (m != m0) { print t0m, t, m0 > d "/modes.dat"; m0 = m; t0m = t }
+    }
+    if (!lit && e0 < 0) e0 = t
+    if (lit && e0 >= 0) { print e0, t > d "/ecl.dat"; e0 = -1 }
+    bprev = $c["b_norm_nT"] * 1e-9; xprev = bxh; tprev = t
+    thr = 0.2 * jrw * wmax * pi / 30   # N m s: 20 % of one wheel (the wheel-speed norm at 20 % of the limit)
+    if (H < thr && tr < 0) tr = t; if (H0 - cum < thr && tb < 0) tb = t; if (H0 - cum2 < thr && tg < 0) tg = t
+    if (n++ % dec) next
+    mw = sqrt($c["meas_w_b_bi_x_rad_s"]^2 + $c["meas_w_b_bi_y_rad_s"]^2 + $c["meas_w_b_bi_z_rad_s"]^2)
+    wn = sqrt(wx * wx + wy * wy + wz * wz)
+    on = sqrt($c["Omega_rw_x_rpm"]^2 + $c["Omega_rw_y_rpm"]^2 + $c["Omega_rw_z_rpm"]^2)
+    se = "NaN"
+    if ($c["sun_valid"] == 1) {
+      dot = $c["s_b_x"] * $c["meas_s_b_x"] + $c["s_b_y"] * $c["meas_s_b_y"] + $c["s_b_z"] * $c["meas_s_b_z"]
+      if (dot > 1) dot = 1; if (dot < -1) dot = -1
+      se = atan2(sqrt(1 - dot * dot), dot) * 180 / pi
+    }
+    gh = 180 / pi * 3600
+    printf "%.6f %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g\n", t / 3600, wn * 180 / pi, mw * 180 / pi, on, se,
+      ($c["meas_w_b_bi_x_rad_s"] - wx) * gh, ($c["meas_w_b_bi_y_rad_s"] - wy) * gh, ($c["meas_w_b_bi_z_rad_s"] - wz) * gh,
+      $c["meas_b_b_x_nT"] - $c["b_b_x_nT"], $c["meas_b_b_y_nT"] - $c["b_b_y_nT"], $c["meas_b_b_z_nT"] - $c["b_b_z_nT"], H > d "/series.dat"
+    b = H0 - cum; if (b < 0) b = 0
+    b2 = H0 - cum2; if (b2 < 0) b2 = 0
+    print t / 3600, H, b, b2 > d "/bound.dat"
+  }
+  END { print t0m, tprev, m0 > d "/modes.dat"; if (e0 >= 0) print e0, tprev > d "/ecl.dat"
+        printf "hw1 = %.10g\nhw3 = %.10g\nmeff = %.10g\n", jrw * wmax * pi / 30, sqrt(3) * jrw * wmax * pi / 30, meff > d "/vars.gp"
+        printf "%s: |H| below 20 %% of one wheel (%.3g N m s): the run at %.0f s, the best case along its H at %.0f s, any law at %.0f s (-1: never)\n", \
+          FILENAME, thr, tr, tg, tb > "/dev/stderr" }
+' "$csv"
+touch "$tmp/ecl.dat"
+for fmt in png pdf; do
+  if [ $fmt = png ]; then term='pngcairo size 1200,900 font ",11"'; else term='pdfcairo size 12in,9in font ",11"'; fi
+  gnuplot <<GP
+load "$tmp/vars.gp"
+set terminal $term
+set grid
+mcol(m) = (m == 0 ? 0xD55E00 : m == 1 ? 0xE69F00 : m == 2 ? 0x009E73 : 0x0072B2)
+shade = "set style rect fc rgb '#dddddd' fs solid 1.0 noborder behind"
+set output "$fig/fig19_modes.$fmt"
+set multiplot layout 3,1 title "$name: flight-software modes (grey: shadow)" noenhanced
+set xrange [0:*]; set xlabel "t [h]"
+set ytics ("DETUMBLE" 0, "SUN\\\\_SEARCH" 1, "SUN\\\\_POINTING" 2, "ECLIPSE" 3); set yrange [-0.6:3.6]
+set ylabel "mode"
+plot "$tmp/ecl.dat" using (\$1/3600):(3.55):(\$1/3600):(\$2/3600):(-0.55):(3.55) with boxxyerror fc rgb "#dddddd" fs solid 1.0 noborder notitle, \
+     "$tmp/modes.dat" using (\$1/3600):3:(\$1/3600):(\$2/3600):(\$3-0.35):(\$3+0.35):(mcol(\$3)) with boxxyerror fs solid 1.0 noborder lc rgb variable notitle
+set ytics auto; set yrange [*:*]; set logscale y; set format y "10^{%L}"
+set ylabel "|w| [deg/s]"
+plot "$tmp/series.dat" using 1:3 with lines lw 1 lc rgb "#E69F00" title "gyro", "" using 1:2 with lines lw 1.5 lc rgb "black" title "truth"
+unset logscale y; set format y "%g"
+set ylabel "|Omega| [RPM]" noenhanced
+plot "$tmp/series.dat" using 1:4 with lines lw 1.5 lc rgb "#0072B2" title "wheel-speed norm", 0.2 * $wmax with lines dt 2 lc rgb "red" title "20 % of the limit"
+unset multiplot
+set output "$fig/fig20_sensors.$fmt"
+set multiplot layout 3,1 title "$name: what the flight software measured, against the truth" noenhanced
+set xrange [0:*]
+set ylabel "Sun vector error [deg]"; set logscale y; set format y "10^{%L}"
+plot "$tmp/series.dat" using 1:5 with points pt 7 ps 0.15 lc rgb "#D55E00" title "angle(measured, true) when valid"
+unset logscale y; set format y "%g"
+set ylabel "gyro - truth [deg/h]"
+plot "$tmp/series.dat" using 1:6 with lines lc rgb "#D55E00" title "x", "" using 1:7 with lines lc rgb "#009E73" title "y", "" using 1:8 with lines lc rgb "#0072B2" title "z"
+set ylabel "magnetometer - truth [nT]"
+plot "$tmp/series.dat" using 1:9 with lines lc rgb "#D55E00" title "x", "" using 1:10 with lines lc rgb "#009E73" title "y", "" using 1:11 with lines lc rgb "#0072B2" title "z"
+unset multiplot
+set output "$fig/fig21_momentum_bound.$fmt"
+set title sprintf("$name: total angular momentum against what the coils can remove (m_{eff} = %.3g A m^2 per coil)", meff)
+set xrange [0:*]; set yrange [0:*]; set ylabel "|H| [N m s]"; set key top right
+plot "$tmp/bound.dat" using 1:2 with lines lw 2 lc rgb "black" title "|H| of the run", \
+     "" using 1:3 with lines lw 2 dt 2 lc rgb "red" title "best case, any law: |H_0| - int sqrt(3) m_{eff} |b| dt", \
+     "" using 1:4 with lines lw 2 dt 4 lc rgb "#E69F00" title "best case along this run's H: |H_0| - int sqrt(3) m_{eff} |b x H/|H|| dt", \
+     0.2 * $wmax * pi / 30 * $jrw with lines lw 1 dt 2 lc rgb "#009E73" title "20 % of one wheel's limit", \
+     hw3 with lines lw 1.5 lc rgb "#0072B2" title "three wheels, along the diagonal", \
+     hw1 with lines lw 1.5 dt 3 lc rgb "#0072B2" title "one wheel (any direction fits)"
+GP
+done
+echo "$prog: figures in $fig" >&2

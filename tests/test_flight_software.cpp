@@ -82,7 +82,7 @@ TEST_CASE("the wheel-friction feed-forward gives the body the torque the law ask
   CHECK(lim.tau_rw_b.x() <= 0);
 }
 
-TEST_CASE("bad wheel-friction feed-forward and detumble keys are refused with the key path", "[modes][config]") {
+TEST_CASE("bad wheel-friction feed-forward and mode keys are refused with the key path", "[modes][config]") {
   ModeParams p = pointing_modes();
   p.friction_ff_coulomb = -1e-3;
   CHECK_THROWS_WITH(p.validate(), Catch::Contains("modes.friction_ff_coulomb_Nm") && Catch::Contains("-0.001"));
@@ -90,6 +90,8 @@ TEST_CASE("bad wheel-friction feed-forward and detumble keys are refused with th
   p.friction_ff_smoothing = 0;
   CHECK_THROWS_WITH(p.validate(), Catch::Contains("modes.friction_ff_smoothing_rpm"));
   CHECK_THROWS_WITH(scenario("realistic4000", {"modes.detumble_wheels=1"}), Catch::Contains("modes.detumble_wheels"));
+  CHECK_THROWS_WITH(scenario("realistic4000", {"modes.initial_mode=\"hover\""}),
+                    Catch::Contains("modes.initial_mode") && Catch::Contains("hover") && Catch::Contains("\"detumble\""));
   CHECK_THROWS_WITH(scenario("realistic4000", {"modes.friction_ff_viscous_Nms_rad=-1"}),
                     Catch::Contains("modes.friction_ff_viscous_Nms_rad"));
 }

@@ -145,11 +145,15 @@ JulianDate jd_add_seconds(const JulianDate& jd, double seconds) {
 }
 
 double decimal_year(const JulianDate& jd_in) {
+  check_finite(jd_in, "decimal_year");
   const JulianDate jd = normalise(jd_in.day, jd_in.frac);
-  const UtcCalendar utc = jd_to_utc(jd);
-  const double jan1 = static_cast<double>(julian_day_number(utc.year, 1, 1)) - 0.5;
-  const double days_in_year = is_leap_year(utc.year) ? 366.0 : 365.0;
-  return utc.year + ((jd.day - jan1) + jd.frac) / days_in_year;
+  // Only the year of the calendar date is needed (jd_to_utc's date part; its time of day is not: the environment
+  // calls this at every control sample).
+  int year = 0, month = 0, day = 0;
+  calendar_from_day_number(static_cast<long long>(jd.day + 0.5), year, month, day);
+  const double jan1 = static_cast<double>(julian_day_number(year, 1, 1)) - 0.5;
+  const double days_in_year = is_leap_year(year) ? 366.0 : 365.0;
+  return year + ((jd.day - jan1) + jd.frac) / days_in_year;
 }
 
 double decimal_year(const UtcCalendar& utc) { return decimal_year(utc_to_jd(utc)); }

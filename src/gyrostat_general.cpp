@@ -22,7 +22,8 @@ Mat3 system_matrix(const BodyParams& p, const Mat3& A, int clamp_mask) {
   return p.J_b - p.J_rw * (A * free * A.transpose());
 }
 
-Rates body_rates(const BodyParams& p, const WheelImperfections& wi, const HeldInputs& u, double t, const double* x) {
+Rates body_rates(const BodyParams& p, const WheelImperfections& wi, const HeldInputs& u, double t, const double* x,
+                 const Mat3* M_inv) {
   const Quat q(x[0], x[1], x[2], x[3]);  // Eigen's (w, x, y, z) constructor
   const Vec3 w(x[4], x[5], x[6]);
   const Vec3 Omega(x[7], x[8], x[9]);
@@ -35,14 +36,18 @@ Rates body_rates(const BodyParams& p, const WheelImperfections& wi, const HeldIn
   Vec3 tau_net = u.tau_rw_b - f;
   for (int k = 0; k < 3; ++k)
     if (u.clamp_mask & (1 << k)) tau_net[k] = 0;
-  const Mat3 M = system_matrix(p, A, u.clamp_mask);
-  return {M.inverse() * (tau_ext - A * tau_net - w.cross(H)), tau_net, f};
+  const Mat3 Mi = M_inv ? M_inv[u.clamp_mask & 7] : system_matrix(p, A, u.clamp_mask).inverse();
+  return {Mi * (tau_ext - A * tau_net - w.cross(H)), tau_net, f};
 }
 }  // namespace
 
+Mat3 general_system_inverse(const BodyParams& p, const Mat3& axes, int clamp_mask) {
+  return system_matrix(p, axes, clamp_mask).inverse();
+}
+
 void gyrostat_rhs_general(const BodyParams& p, const WheelImperfections& wi, const HeldInputs& u, double t,
-                          const double* x, double* xdot) {
-  const Rates r = body_rates(p, wi, u, t, x);
+                          const double* x, double* xdot, const Mat3* M_inv) {
+  const Rates r = body_rates(p, wi, u, t, x, M_inv);
   const Vec4 qdot = quat_derivative(Vec4(x[0], x[1], x[2], x[3]), Vec3(x[4], x[5], x[6]));
   for (int k = 0; k < 4; ++k) xdot[k] = qdot[k];
   const Vec3 axial = wi.axes.transpose() * r.wdot;  // a_k . dw/dt
@@ -53,8 +58,9 @@ void gyrostat_rhs_general(const BodyParams& p, const WheelImperfections& wi, con
 }
 
 Vec3 applied_wheel_torque_general(const BodyParams& p, const WheelImperfections& wi, const HeldInputs& u, double t,
-                                  const double* x) {
-  const Rates r = body_rates(p, wi, u, t, x);
+                                  const double* x, const Mat3* M_inv) {
+  if (!u.clamp_mask) return u.tau_rw_b;  // every wheel free: the motor torques as commanded (no rates needed)
+  const Rates r = body_rates(p, wi, u, t, x, M_inv);
   const Vec3 axial = wi.axes.transpose() * r.wdot;
   Vec3 tau = u.tau_rw_b;
   for (int k = 0; k < 3; ++k)

@@ -14,7 +14,7 @@ namespace adcs {
 
 Plant::Plant(const Mat3& J_b, const WheelParams& wheels, const IntegratorSettings& integrator,
              const WheelImperfections* imperfect)
-    : m_{BodyParams(J_b, wheels.J_rw), HeldInputs{}, nullptr}, wp_(wheels) {
+    : m_{BodyParams(J_b, wheels.J_rw), HeldInputs{}, nullptr, {}}, wp_(wheels) {
   wp_.validate();
   if (imperfect && imperfect->needs_general_rhs()) {
     imperfect->validate();
@@ -22,6 +22,7 @@ Plant::Plant(const Mat3& J_b, const WheelParams& wheels, const IntegratorSetting
     if (integrator.method == IntegratorMethod::rk4 || integrator.method == IntegratorMethod::arkode_rk4)
       check_friction_stiffness(*imperfect, wheels.J_rw, integrator.rk4_step);
     m_.general = imperfect;
+    for (int mask = 0; mask < 8; ++mask) m_.general_M_inv[mask] = general_system_inverse(m_.body, imperfect->axes, mask);
   }
   integ_ = make_integrator(integrator, state_size, &Plant::rhs, &m_);
   for (int mask = 0; mask < 8; ++mask) {
@@ -40,7 +41,7 @@ Plant::Plant(const Mat3& J_b, const WheelParams& wheels, const IntegratorSetting
 }
 
 void Plant::Model::rhs(const HeldInputs& in, double t, const double* x, double* xdot) const {
-  if (general) gyrostat_rhs_general(body, *general, in, t, x, xdot);
+  if (general) gyrostat_rhs_general(body, *general, in, t, x, xdot, general_M_inv);
   else gyrostat_rhs(body, in, t, x, xdot);
 }
 
@@ -78,7 +79,7 @@ void Plant::hold(double t, const double* x, const HeldInputs& u, const Vec3& b_i
 }
 
 Vec3 Plant::applied_wheel_torque(double t, const double* x) const {
-  if (m_.general) return applied_wheel_torque_general(m_.body, *m_.general, m_.u, t, x);
+  if (m_.general) return applied_wheel_torque_general(m_.body, *m_.general, m_.u, t, x, m_.general_M_inv);
   return m_.u.clamp_mask ? adcs::applied_wheel_torque(m_.body, m_.u, t, x) : m_.u.tau_rw_b;
 }
 

@@ -36,11 +36,15 @@ namespace adcs {
 
 /// The right-hand side with real axes and friction (see the header). Assumes a finite state, valid parameters and
 /// J_b - J_rw A (I - P) A^T positive definite (check_general_inertia); q need not be exactly unit.
+/// `M_inv` (optional): the 8 inverses general_system_inverse(p, w.axes, mask), mask = 0..7, computed once (the
+/// same bits as computing them at each call, which is what a null does).
 void gyrostat_rhs_general(const BodyParams& p, const WheelImperfections& w, const HeldInputs& u, double t,
-                          const double* x, double* xdot);
+                          const double* x, double* xdot, const Mat3* M_inv = nullptr);
 /// The motor torques actually applied in state x (clamped wheels: J_rw a_k . dw/dt + f_k), N m.
 Vec3 applied_wheel_torque_general(const BodyParams& p, const WheelImperfections& w, const HeldInputs& u, double t,
-                                  const double* x);
+                                  const double* x, const Mat3* M_inv = nullptr);
+/// (J_b - J_rw A (I - P) A^T)^-1 for the clamp pattern P of clamp_mask (bit k: wheel k clamped).
+Mat3 general_system_inverse(const BodyParams& p, const Mat3& axes, int clamp_mask);
 /// Throws ConfigError unless J_b - J_rw A (I - P) A^T is positive definite for every clamp pattern P.
 void check_general_inertia(const BodyParams& p, const Mat3& axes);
 

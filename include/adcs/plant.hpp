@@ -46,6 +46,7 @@ class Plant {
     BodyParams body;
     HeldInputs u;
     const WheelImperfections* general = nullptr;  // non-null: gyrostat_rhs_general
+    Mat3 general_M_inv[8];                        // its system inverses by clamp pattern (general_system_inverse)
     void rhs(const HeldInputs& in, double t, const double* x, double* xdot) const;
   };
   static void rhs(double t, const double* x, double* xdot, void* user);

@@ -1,5 +1,6 @@
 // mode_manager.cpp — the transitions between the flight-software modes (see modes.hpp).
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "adcs/error.hpp"
@@ -81,30 +82,30 @@ Mode ModeManager::update(const ModeInputs& in) {
   const bool dark = held(dark_since_, !in.sun_light, t, p_.confirm);
   const bool lost = held(lost_since_, in.sun_light && !in.sun_valid, t, 10 * p_.confirm);
   if (t - entered_ < p_.min_dwell - 1e-9 && !log_.empty()) return mode_;
-  std::ostringstream why;
-  why.precision(3);
+  // The reasons are formatted only on a transition (an ostringstream per step cost ~1 800 instructions).
+  const auto g3 = [](double v) {  // what an ostream at precision 3 writes: %.3g
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return std::string(b);
+  };
   switch (mode_) {
     case Mode::detumble:
       if (slow) {
-        why << "|w| < " << units::rad_to_deg(p_.detumble_exit_rate) << " deg/s for " << p_.dwell << " s";
-        go(in.sun_valid ? Mode::sun_pointing : in.sun_light ? Mode::sun_search : Mode::eclipse, t, why.str());
+        go(in.sun_valid ? Mode::sun_pointing : in.sun_light ? Mode::sun_search : Mode::eclipse, t,
+           "|w| < " + g3(units::rad_to_deg(p_.detumble_exit_rate)) + " deg/s for " + g3(p_.dwell) + " s");
       }
       break;
     case Mode::sun_search:
     case Mode::sun_pointing:
     case Mode::eclipse:
       if (fast) {
-        why << "|w| > " << units::rad_to_deg(p_.detumble_enter_rate) << " deg/s for " << p_.dwell << " s";
-        go(Mode::detumble, t, why.str());
+        go(Mode::detumble, t, "|w| > " + g3(units::rad_to_deg(p_.detumble_enter_rate)) + " deg/s for " + g3(p_.dwell) + " s");
       } else if (mode_ != Mode::sun_pointing && valid) {
-        why << "Sun vector valid for " << p_.confirm << " s";
-        go(Mode::sun_pointing, t, why.str());
+        go(Mode::sun_pointing, t, "Sun vector valid for " + g3(p_.confirm) + " s");
       } else if (mode_ != Mode::eclipse && dark) {
-        why << "no light on any Sun sensor for " << p_.confirm << " s";
-        go(Mode::eclipse, t, why.str());
+        go(Mode::eclipse, t, "no light on any Sun sensor for " + g3(p_.confirm) + " s");
       } else if (mode_ != Mode::sun_search && lost) {
-        why << "light but no Sun vector for " << 10 * p_.confirm << " s";
-        go(Mode::sun_search, t, why.str());
+        go(Mode::sun_search, t, "light but no Sun vector for " + g3(10 * p_.confirm) + " s");
       }
       break;
   }

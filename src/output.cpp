@@ -221,11 +221,24 @@ void CsvWriter::commit() {
 void CsvWriter::format_row(std::string& o, const Sample& s) {
   double row[csv_column_count];
   csv_row(s, row);
-  for (double v : row) {
-    append_double(o, v);
-    o += ',';
+  if (column_text_.size() != csv_column_count) column_text_.assign(csv_column_count, ColumnText{});
+  char line[csv_column_count * 32];  // a shortest round-trip double is at most 24 characters
+  char* p = line;
+  for (std::size_t c = 0; c < csv_column_count; ++c) {
+    ColumnText& ct = column_text_[c];
+    std::uint64_t bits;
+    std::memcpy(&bits, &row[c], sizeof bits);
+    if (ct.len == 0 || bits != ct.bits) {
+      const auto r = std::to_chars(ct.text, ct.text + sizeof ct.text, row[c]);
+      ct.len = static_cast<unsigned char>(r.ptr - ct.text);
+      ct.bits = bits;
+    }
+    std::memcpy(p, ct.text, ct.len);
+    p += ct.len;
+    *p++ = ',';
   }
-  o.back() = '\n';
+  p[-1] = '\n';
+  o.append(line, p);
 }
 
 }  // namespace adcs

@@ -14,6 +14,7 @@
 #pragma once
 #include <array>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <mutex>
@@ -63,7 +64,17 @@ class CsvWriter final : public SampleSink {
   void hand_off();
   void writer_loop();
   void stop_writer();
-  static void format_row(std::string& out, const Sample& s);
+  void format_row(std::string& out, const Sample& s);  // writer thread only (its column cache)
+
+  /// The last value written in each column and its text: a value with the same bits as the row before (44 % of
+  /// the values of a settled 24-h run: the held attitude, the constant Sun, the zero torques) is copied, not
+  /// formatted again. std::to_chars's text is a function of the bits, so the file is the same byte for byte.
+  struct ColumnText {
+    std::uint64_t bits = 0;
+    unsigned char len = 0;  // 0: nothing cached yet
+    char text[31];
+  };
+  std::vector<ColumnText> column_text_;
 
   AtomicFile file_;
   std::vector<Sample> pending_;  // filled by the simulation thread

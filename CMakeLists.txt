@@ -190,7 +190,8 @@ if(SUNSIM_BUILD_BENCH)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE adcs)
     target_compile_options(${name} PRIVATE ${SUNSIM_WARNINGS})
-    target_compile_definitions(${name} PRIVATE SUNSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_compile_definitions(${name} PRIVATE SUNSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               SUNSIM_BINARY_PATH="$<TARGET_FILE:sunsim>")
   endforeach()
 endif()
 

@@ -8,7 +8,13 @@
 //   sim_s         the 24-h run without output (a sink that drops the samples)
 //   csv_s         what writing the 1-Hz CSV adds (run with the CSV writer minus sim_s)
 //   total_s       set-up + run + CSV, the wall time of `sunsim run` less process start
+//   process_s     the wall time of the `sunsim run` process itself (fork + exec + everything; the first row)
+//   first_step_ms from the start of loading the config to the first control step (the start-up row)
+//   case_cpu_s    one 24-h case as a campaign runs it: no time series, the environment inline, one thread; CPU s
+//   env_x, real_x the same for case4000_env.json and realistic4000.json, as multiples of case_cpu_s
 // Every figure is the median of N repeats (default 5). Usage: bench_run [repeats=5] [duration_s=86400]
+#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -29,6 +35,33 @@ using clk = std::chrono::steady_clock;
 
 namespace {
 double seconds_since(clk::time_point t0) { return std::chrono::duration<double>(clk::now() - t0).count(); }
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+/// The first progress report is made at the first control step (k = 0).
+struct FirstStep {
+  clk::time_point t0;
+  double ms = -1;
+};
+void on_progress(double, double, void* user) {
+  auto* f = static_cast<FirstStep*>(user);
+  if (f->ms < 0) f->ms = seconds_since(f->t0) * 1e3;
+}
+/// CPU seconds of one run of configs/NAME.json as a campaign case runs it (no output, environment inline).
+double case_cpu(const std::string& src, const std::string& name, const std::string& duration) {
+  const RunConfig rc = load_run_config(src + "/configs/" + name + ".json", {"duration_s=" + duration}, src + "/data");
+  const IgrfModel igrf = IgrfModel::load(rc.igrf_coeffs);
+  RunOptions opt;
+  opt.environment_ahead = false;
+  struct Drop final : SampleSink {
+    void on_sample(const Sample&) override {}
+  } drop;
+  const double c0 = thread_cpu_s();
+  run_simulation(rc.scenario, igrf, drop, opt);
+  return thread_cpu_s() - c0;
+}
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -48,7 +81,9 @@ int main(int argc, char** argv) {
   std::string tmpl = std::string(tmp && *tmp ? tmp : "/tmp") + "/sunsim_bench_XXXXXX";
   const std::string dir = ::mkdtemp(tmpl.data());
 
-  std::vector<double> setup, sim, with_csv, igrf_us, rhs_ns;
+  std::vector<double> setup, sim, with_csv, igrf_us, rhs_ns, process, first_step, cpu_ideal, cpu_env, cpu_real;
+  const char* bin_env = std::getenv("SUNSIM_BINARY");
+  const std::string sunsim = bin_env && *bin_env ? bin_env : SUNSIM_BINARY_PATH;
   long steps = 0;
   for (int r = 0; r < repeats; ++r) {
     auto t0 = clk::now();
@@ -69,6 +104,28 @@ int main(int argc, char** argv) {
       csv.commit();
     }
     with_csv.push_back(seconds_since(t0));
+
+    // the process as a user runs it
+    t0 = clk::now();
+    const std::string cmd = "'" + sunsim + "' run --config '" + config + "' --set duration_s=" + duration + " -q -o '" +
+                            dir + "' >/dev/null 2>&1";
+    const int rc_sys = std::system(cmd.c_str());
+    process.push_back(seconds_since(t0));
+    if (rc_sys != 0) std::fprintf(stderr, "bench_run: %s failed\n", cmd.c_str());
+    {  // start-up: load, check, the first environment block, up to the first control step
+      FirstStep f{clk::now()};
+      const RunConfig rc1 = load_run_config(config, {"duration_s=" + duration}, src + "/data");
+      const IgrfModel igrf1 = IgrfModel::load(rc1.igrf_coeffs);
+      RunOptions opt;
+      opt.progress = on_progress;
+      opt.progress_user = &f;
+      Drop d1;
+      run_simulation(rc1.scenario, igrf1, d1, opt);
+      first_step.push_back(f.ms);
+    }
+    cpu_ideal.push_back(case_cpu(src, "case4000", duration));
+    cpu_env.push_back(case_cpu(src, "case4000_env", duration));
+    cpu_real.push_back(case_cpu(src, "realistic4000", duration));
 
     // micro-benchmarks
     const int n_igrf = 1000000;
@@ -108,8 +165,16 @@ int main(int argc, char** argv) {
   std::printf("  %-44s %12.3f\n", "simulation, no output (s)", sim_s);
   std::printf("  %-44s %12.3f\n", "CSV output at 1 Hz, added (s)", csv_s);
   std::printf("  %-44s %12.3f\n", "total: set-up + simulation + CSV (s)", setup_s + median(with_csv));
-  std::printf("BENCH igrf_us=%.4f rhs_ns=%.1f step_us=%.3f setup_s=%.4f sim_s=%.3f csv_s=%.3f total_s=%.3f\n",
+  const double ci = median(cpu_ideal);
+  std::printf("  %-44s %12.3f\n", "the sunsim run process, wall (s)", median(process));
+  std::printf("  %-44s %12.2f\n", "start-up to the first control step (ms)", median(first_step));
+  std::printf("  %-44s %12.3f\n", "campaign-style case, CPU, one thread (s)", ci);
+  std::printf("  %-44s %12.2f\n", "  case4000_env.json, multiple of it", median(cpu_env) / ci);
+  std::printf("  %-44s %12.2f\n", "  realistic4000.json, multiple of it", median(cpu_real) / ci);
+  std::printf("BENCH igrf_us=%.4f rhs_ns=%.1f step_us=%.3f setup_s=%.4f sim_s=%.3f csv_s=%.3f total_s=%.3f "
+              "process_s=%.3f first_step_ms=%.2f case_cpu_s=%.3f env_x=%.2f real_x=%.2f\n",
               median(igrf_us), median(rhs_ns), sim_s / steps * 1e6, setup_s, sim_s, csv_s,
-              setup_s + median(with_csv));
+              setup_s + median(with_csv), median(process), median(first_step), ci, median(cpu_env) / ci,
+              median(cpu_real) / ci);
   return 0;
 }

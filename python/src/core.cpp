@@ -7,25 +7,40 @@
 //     progress callback and each Python controller call). A Python exception there (KeyboardInterrupt from
 //     Ctrl-C, or the user's own) sets RunOptions::stop; the run then throws adcs::Interrupted at its next step and
 //     the Python exception is raised in its place.
+//   * A campaign runs its cases (adcs::run_cases, one thread per case) on a C++ thread of its own while the calling
+//     thread, GIL released, wakes every 50 ms to take the GIL, check the signals and show progress (run_watched):
+//     the cases' runs have no progress callback of their own to do it. The tables are the library's
+//     (adcs::campaign_files), the text the CLI writes.
 //   * A run's arrays are the CSV's columns computed by adcs::csv_row, the function the CSV writer formats: the
 //     same doubles, bit for bit.
 //   * Library errors map to Python classes registered here (ConfigError(ValueError), DataError(ValueError),
 //     NumericalError(RuntimeError), OutputError(OSError)); their message is the library's (the CLI's) text.
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
+#include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/tuple.h>
 #include <nanobind/stl/vector.h>
 
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <csignal>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
+#include <tuple>
+#include <utility>
 #include <vector>
 
+#include "adcs/campaign.hpp"
+#include "adcs/campaign_run.hpp"
 #include "adcs/config.hpp"
 #include "adcs/controller.hpp"
+#include "adcs/envelope.hpp"
 #include "adcs/error.hpp"
 #include "adcs/igrf.hpp"
 #include "adcs/orbit.hpp"
@@ -334,6 +349,200 @@ nb::tuple propagate_tle(const std::string& line1, const std::string& line2, In1 
   return nb::make_tuple(to_numpy(std::move(r), n, 3), to_numpy(std::move(v), n, 3));
 }
 
+
+// ---- campaigns --------------------------------------------------------------------------------------------------
+
+/// What the Python thread shares with a campaign's C++ thread: the stop flag, progress counts, the first error.
+struct CampaignControl {
+  volatile std::sig_atomic_t stop = 0;
+  std::mutex m;
+  std::condition_variable cv;
+  bool finished = false;  // the C++ thread has returned (or thrown)
+  long done = 0, failed = 0;
+  std::optional<nb::python_error> error;  // raised instead of adcs::Interrupted (KeyboardInterrupt, a callback's)
+};
+
+/// Runs `work` on a C++ thread while the calling thread, GIL released, wakes every 50 ms (or when a case ends) to
+/// take the GIL, run Python's signal handlers (Ctrl-C: KeyboardInterrupt) and call `progress(done, failed)`. A
+/// Python exception there sets the stop flag: the cases stop at their next step, `work` throws adcs::Interrupted,
+/// and the Python exception is raised instead once the thread has joined. The thread never touches Python.
+template <class Work>
+void run_watched(CampaignControl& ctl, const nb::object& progress, Work&& work) {
+  std::exception_ptr failure;
+  std::thread th([&] {
+    try {
+      work();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    std::lock_guard<std::mutex> lock(ctl.m);
+    ctl.finished = true;
+    ctl.cv.notify_all();
+  });
+  long shown = -1;
+  for (;;) {
+    bool finished = false;
+    long done = 0, failed = 0;
+    {
+      nb::gil_scoped_release release;
+      std::unique_lock<std::mutex> lock(ctl.m);
+      ctl.cv.wait_for(lock, std::chrono::milliseconds(50), [&] { return ctl.finished || ctl.done != shown; });
+      finished = ctl.finished;
+      done = ctl.done;
+      failed = ctl.failed;
+    }
+    if (!ctl.stop && PyErr_CheckSignals() != 0) {
+      ctl.error.emplace();
+      ctl.stop = 1;
+    }
+    if (!ctl.stop && done != shown && progress.is_valid() && !progress.is_none()) {
+      try {
+        progress(done, failed);
+      } catch (nb::python_error& e) {
+        ctl.error.emplace(std::move(e));
+        ctl.stop = 1;
+      }
+    }
+    shown = done;
+    if (finished) break;
+  }
+  {
+    nb::gil_scoped_release release;
+    th.join();
+  }
+  if (failure) {
+    try {
+      std::rethrow_exception(failure);
+    } catch (const adcs::Interrupted&) {
+      if (ctl.error) throw std::move(*ctl.error);
+      throw;
+    }
+  }
+  if (ctl.error) throw std::move(*ctl.error);  // a Ctrl-C after the last case: still an interrupt
+}
+
+/// The cases' results gathered by the campaign's C++ thread (run_cases' `done`, on that thread).
+struct Gathered {
+  CampaignControl* ctl = nullptr;
+  adcs::Envelope* env = nullptr;
+  std::vector<adcs::CaseResult> results;
+};
+
+void on_case_done(adcs::CaseResult&& r, void* user) {
+  auto* g = static_cast<Gathered*>(user);
+  if (r.status == "ok") g->env->add(r.envelope);
+  r.envelope.clear();
+  r.envelope.shrink_to_fit();
+  const bool ok = r.status == "ok";
+  g->results.push_back(std::move(r));
+  std::lock_guard<std::mutex> lock(g->ctl->m);
+  ++g->ctl->done;
+  if (!ok) ++g->ctl->failed;
+  g->ctl->cv.notify_all();
+}
+
+nb::tuple files_tuple(const adcs::CampaignFiles& f) {
+  return nb::make_tuple(f.cases_csv, f.campaign_json, f.envelope_csv);
+}
+
+/// Every case of `c` on `jobs` threads (one case per thread, as `sunsim campaign`): the three output files' text
+/// (NAME.cases.csv, NAME.campaign.json, NAME.envelope.csv), byte for byte the CLI's.
+nb::tuple run_campaign(const adcs::Campaign& c, int jobs, adcs::IgrfCache& igrf, nb::object progress,
+                       const std::string& case_csv_dir) {
+  if (jobs < 1 || jobs > 4096)  // sunsim.campaign checks it first; the CLI's (CLI11's) message
+    throw adcs::ConfigError("--jobs: Value " + std::to_string(jobs) + " not in range 1 to 4096");
+  CampaignControl ctl;
+  adcs::Envelope env(c.base.scenario.duration, c.outputs.envelope_bins);
+  Gathered g;
+  g.ctl = &ctl;
+  g.env = &env;
+  std::vector<long> all(static_cast<std::size_t>(c.cases));
+  for (long i = 0; i < c.cases; ++i) all[static_cast<std::size_t>(i)] = i;
+  adcs::RunOptions opt;
+  opt.stop = &ctl.stop;
+  opt.environment_ahead = false;  // one thread per case, as `sunsim campaign`
+  run_watched(ctl, progress, [&] { adcs::run_cases(c, all, jobs, igrf, opt, on_case_done, &g, case_csv_dir); });
+  adcs::CampaignFiles f;
+  {
+    nb::gil_scoped_release release;
+    f = adcs::campaign_files(c, std::move(g.results), env, SUNSIM_VERSION);
+  }
+  return files_tuple(f);
+}
+
+/// Case i alone (what one worker of a distributed campaign runs): its result, with its envelope values.
+adcs::CaseResult run_one_case(const adcs::Campaign& c, long i, adcs::IgrfCache& igrf) {
+  (void)adcs::case_spec(c, i);  // ConfigError for i outside [0, cases), before a thread starts
+  CampaignControl ctl;
+  adcs::RunOptions opt;
+  opt.stop = &ctl.stop;
+  opt.environment_ahead = false;
+  adcs::CaseResult r;
+  run_watched(ctl, nb::none(), [&] { r = adcs::run_case(c, i, igrf, opt); });
+  return r;
+}
+
+/// The output files' text from every case's result (gathered from anywhere, any order), as the CLI's.
+nb::tuple gathered_files(const adcs::Campaign& c, const std::vector<const adcs::CaseResult*>& results) {
+  adcs::Envelope env(c.base.scenario.duration, c.outputs.envelope_bins);
+  std::vector<adcs::CaseResult> copy;
+  copy.reserve(results.size());
+  for (const adcs::CaseResult* r : results) {
+    if (!r) throw adcs::DataError("campaign \"" + c.name + "\": a result is None");
+    if (r->status == "ok") {
+      if (r->metrics.size() != c.metric_names.size() || r->envelope.empty())
+        throw adcs::DataError("campaign \"" + c.name + "\": the result of case " + std::to_string(r->index) +
+                              " is not one of this campaign's (" + std::to_string(r->metrics.size()) +
+                              " metrics, expected " + std::to_string(c.metric_names.size()) + ")");
+      env.add(r->envelope);
+    }
+    adcs::CaseResult k = *r;
+    k.envelope.clear();
+    copy.push_back(std::move(k));
+  }
+  return files_tuple(adcs::campaign_files(c, std::move(copy), env, SUNSIM_VERSION));
+}
+
+/// Writes files together: every temporary first, then the renames (as `sunsim campaign`'s outputs).
+void write_files_atomic(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::unique_ptr<adcs::AtomicFile>> open;
+  for (const auto& [path, text] : files) {
+    open.push_back(std::make_unique<adcs::AtomicFile>(path));
+    open.back()->write(text);
+  }
+  for (auto& f : open) f->commit();
+}
+
+using CaseState = std::tuple<long, std::string, std::string, std::vector<std::string>, std::vector<double>,
+                             std::vector<int>, std::vector<double>>;
+
+CaseState case_state(const adcs::CaseResult& r) {
+  CaseState s{r.index, r.status, r.message, {}, {}, {}, r.envelope};
+  for (const auto& m : r.metrics) {
+    std::get<3>(s).push_back(m.name);
+    std::get<4>(s).push_back(m.value);
+    std::get<5>(s).push_back(m.happened);
+  }
+  return s;
+}
+
+adcs::CaseResult case_from_state(const CaseState& s) {
+  adcs::CaseResult r;
+  r.index = std::get<0>(s);
+  r.status = std::get<1>(s);
+  r.message = std::get<2>(s);
+  const auto& names = std::get<3>(s);
+  const auto& values = std::get<4>(s);
+  const auto& happened = std::get<5>(s);
+  if (values.size() != names.size() || happened.size() != names.size())
+    throw adcs::DataError("CaseResult: a state of " + std::to_string(names.size()) + " metric names, " +
+                          std::to_string(values.size()) + " values and " + std::to_string(happened.size()) +
+                          " flags");
+  for (std::size_t k = 0; k < names.size(); ++k) r.metrics.push_back({names[k], values[k], happened[k] != 0});
+  r.envelope = std::get<6>(s);
+  return r;
+}
+
 }  // namespace
 
 NB_MODULE(_core, m) {
@@ -387,4 +596,45 @@ NB_MODULE(_core, m) {
                ")";
       });
   m.def("run", &run, "config"_a, "igrf"_a, "progress"_a.none(), "controller"_a.none());
+
+  nb::class_<adcs::Campaign>(m, "Campaign")
+      .def_ro("name", &adcs::Campaign::name)
+      .def_ro("origin", &adcs::Campaign::origin)
+      .def_ro("text", &adcs::Campaign::text)
+      .def_ro("base_origin", &adcs::Campaign::base_origin)
+      .def_ro("output_dir", &adcs::Campaign::output_dir)
+      .def_ro("cases", &adcs::Campaign::cases)
+      .def_ro("metric_names", &adcs::Campaign::metric_names)
+      .def_prop_ro("seed", [](const adcs::Campaign& c) { return c.seed; })
+      .def_prop_ro("case_csv", [](const adcs::Campaign& c) { return c.outputs.case_csv; })
+      .def_prop_ro("base_resolved_json", [](const adcs::Campaign& c) { return c.base.resolved_json; })
+      .def_prop_ro("case_columns", [](const adcs::Campaign& c) { return adcs::case_columns(c); });
+  m.def("parse_campaign", &adcs::parse_campaign, "text"_a, "origin"_a, "data_dir"_a);
+  m.def("load_campaign", &adcs::load_campaign, "path"_a, "data_dir"_a);
+  m.def("case_config", [](const adcs::Campaign& c, long i) { return adcs::case_config(c, adcs::case_spec(c, i)); },
+        "campaign"_a, "index"_a);
+  nb::class_<adcs::IgrfCache>(m, "IgrfCache").def(nb::init<>());
+  nb::class_<adcs::CaseResult>(m, "CaseResult", "One case's result: status, message, summary metrics, envelope.")
+      .def_ro("index", &adcs::CaseResult::index)
+      .def_ro("status", &adcs::CaseResult::status)
+      .def_ro("message", &adcs::CaseResult::message)
+      .def_prop_ro("metrics",
+                   [](const adcs::CaseResult& r) {
+                     nb::dict d;
+                     for (const auto& x : r.metrics) d[x.name.c_str()] = x.value;
+                     return d;
+                   })
+      .def("__getstate__", &case_state)
+      .def("__setstate__",
+           [](adcs::CaseResult& r, const CaseState& s) {
+             adcs::CaseResult tmp = case_from_state(s);
+             new (&r) adcs::CaseResult(std::move(tmp));
+           })
+      .def("__repr__", [](const adcs::CaseResult& r) {
+        return "<sunsim CaseResult " + std::to_string(r.index) + ": " + r.status + ">";
+      });
+  m.def("run_campaign", &run_campaign, "campaign"_a, "jobs"_a, "igrf"_a, "progress"_a.none(), "case_csv_dir"_a);
+  m.def("run_case", &run_one_case, "campaign"_a, "index"_a, "igrf"_a);
+  m.def("campaign_files", &gathered_files, "campaign"_a, "results"_a);
+  m.def("write_files_atomic", &write_files_atomic, "files"_a);
 }

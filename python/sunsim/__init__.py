@@ -5,7 +5,9 @@ The same config gate, models and numbers as the ``sunsim`` command line, with Nu
 * :func:`load_config` — a validated run configuration (errors: :class:`ConfigError`, the CLI's messages);
 * :func:`run` — one run; a :class:`Result` with every CSV column as a float64 array, the summary, ``to_pandas()``;
 * :class:`Controller` — flight software written in Python, flown by :func:`run` (the plant enforces the limits);
-* calculators vectorised with NumPy broadcasting: :func:`igrf`, :func:`sun`, :func:`propagate`.
+* calculators vectorised with NumPy broadcasting: :func:`igrf`, :func:`sun`, :func:`propagate`;
+* :func:`campaign` — a Monte Carlo campaign or sweep on all cores (``sunsim campaign``): the cases table as a
+  pandas DataFrame and the statistics; per case (for a cluster): :func:`campaign_case`, :func:`campaign_tables`.
 
 Units follow the CSV and the JSON: every array and key carries its unit in its name (``point_err_deg``,
 ``Omega_rw_x_rpm``, ``b_b_x_nT``); what has no unit suffix is SI. The GIL is released while C++ runs, so runs in
@@ -20,17 +22,18 @@ import sys
 import time
 import warnings
 from pathlib import Path
-from typing import Any, Callable, Dict, Iterable, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from . import _core
-from ._core import ConfigError, DataError, NumericalError, OutputError, Readings
+from ._core import CaseResult, ConfigError, DataError, NumericalError, OutputError, Readings
 
 __all__ = [
     "__version__", "DATA_DIR", "CONFIGS_DIR", "CSV_COLUMNS", "ConfigError", "DataError", "NumericalError",
     "OutputError", "Config", "Result", "Readings", "Commands", "Controller", "IgrfModel", "load_config", "run",
-    "igrf", "load_igrf", "sun", "propagate", "campaign",
+    "igrf", "load_igrf", "sun", "propagate", "Campaign", "CaseResult", "load_campaign", "campaign",
+    "campaign_config", "campaign_case", "campaign_tables",
 ]
 
 #: The version of the C++ core, the same text as ``sunsim --version`` prints after "sunsim ".
@@ -443,11 +446,260 @@ def propagate(orbit: Union[Mapping[str, float], str, Sequence[str]], t_s: Any) -
     return r.reshape(t.shape + (3,)), v.reshape(t.shape + (3,))
 
 
-def campaign(campaign_file_or_dict: Any, jobs: Optional[int] = None):
-    """Not available yet: campaigns (dispersed cases, their table and statistics) come with the C++ campaign
-    feature, which this build does not have. Raises NotImplementedError. Meanwhile run cases with :func:`run`
-    (``dask.delayed(sunsim.run)`` on a cluster: ``examples/python/dask_campaign.py``)."""
-    raise NotImplementedError(
-        "sunsim.campaign is not available in this build: it will wrap the C++ campaign feature (sunsim "
-        "campaign), which is not merged yet; run your cases with sunsim.run (on a Dask cluster: "
-        "examples/python/dask_campaign.py)")
+class Campaign:
+    """A validated campaign file (``sunsim campaign --config FILE``): its cases, dispersions, sweep and criteria,
+    checked by the same gate as the CLI. Made by :func:`load_campaign`; picklable (a worker re-reads the base
+    config from its path: on a cluster, give paths every worker sees, as for Slurm)."""
+
+    def __init__(self, c: Any, origin: str) -> None:
+        self._c = c
+        self._igrf = _core.IgrfCache()  # the cases' field tables, each loaded once per Campaign object
+        self.origin = origin  #: the campaign file's path, or "<dict>"
+
+    @property
+    def name(self) -> str:
+        """The campaign's name (the outputs' prefix; case i's run is named ``NAME_00000i``)."""
+        return self._c.name
+
+    @property
+    def cases(self) -> int:
+        """The number of cases (Monte Carlo ``cases``, or the sweep's grid points times ``repeat``)."""
+        return self._c.cases
+
+    @property
+    def seed(self) -> int:
+        """The campaign's seed."""
+        return self._c.seed
+
+    @property
+    def output_dir(self) -> str:
+        """The campaign file's ``output_dir`` (what the CLI writes to without ``--output-dir``)."""
+        return self._c.output_dir
+
+    @property
+    def case_columns(self) -> List[str]:
+        """The cases table's columns of the swept and dispersed values (``key[i]``, ``attitude.yaw_deg``, ...)."""
+        return list(self._c.case_columns)
+
+    @property
+    def metric_names(self) -> List[str]:
+        """The cases table's metric columns: every number of the run's summary but ``wall_s``."""
+        return list(self._c.metric_names)
+
+    @property
+    def text(self) -> str:
+        """The campaign file's text (for a dict: its JSON)."""
+        return self._c.text
+
+    @property
+    def base(self) -> Dict[str, Any]:
+        """The base run config, resolved (a dict)."""
+        return json.loads(self._c.base_resolved_json)
+
+    def __len__(self) -> int:
+        return self.cases
+
+    def __reduce__(self):  # picklable (dask): parsed again from its text, the base read again from its path
+        return (_campaign_from_text, (self._c.text, self.origin))
+
+    def __repr__(self) -> str:
+        return f"<sunsim.Campaign {self.name!r} from {self.origin}, {self.cases} cases>"
+
+
+def _campaign_from_text(text: str, origin: str) -> Campaign:
+    return Campaign(_core.parse_campaign(text, origin, str(DATA_DIR)), origin)
+
+
+def load_campaign(campaign_file_or_dict: Union[PathLike, Mapping[str, Any], Campaign]) -> Campaign:
+    """A validated campaign (the gate of ``sunsim campaign``: nothing runs).
+
+    Args:
+        campaign_file_or_dict: a campaign file (JSON, as ``sunsim campaign --config``; its ``base``, if a path, is
+            relative to the file's folder, as for the CLI), a dict with the same keys (a relative ``base`` path,
+            and relative paths in an inline base, resolve against the **current directory**), or a
+            :class:`Campaign` (returned as it is).
+
+    Raises:
+        ConfigError: (a ``ValueError``) an unknown key or distribution, sigma < 0, lo >= hi, a key path that is
+            not in the base, a bad base config; the CLI's message (key path, value, what is allowed).
+        TypeError: another type.
+    """
+    if isinstance(campaign_file_or_dict, Campaign):
+        return campaign_file_or_dict
+    if isinstance(campaign_file_or_dict, Mapping):
+        try:
+            text = json.dumps(campaign_file_or_dict, allow_nan=False)
+        except (TypeError, ValueError) as e:
+            raise ConfigError(f"<dict>: not a JSON campaign: {e}") from None
+        return Campaign(_core.parse_campaign(text, "<dict>", str(DATA_DIR)), "<dict>")
+    if isinstance(campaign_file_or_dict, (str, os.PathLike)):
+        path = os.fspath(campaign_file_or_dict)
+        return Campaign(_core.load_campaign(path, str(DATA_DIR)), path)
+    raise TypeError("load_campaign: expected a campaign file's path, a dict or a sunsim.Campaign, got "
+                    f"{type(campaign_file_or_dict).__name__}")
+
+
+def _case_index(campaign: Campaign, index: Any) -> int:
+    if isinstance(index, bool) or not isinstance(index, (int, np.integer)):
+        raise TypeError(f"case index must be an integer, got {type(index).__name__}")
+    return int(index)
+
+
+def campaign_config(campaign: Union[PathLike, Mapping[str, Any], Campaign], index: int) -> Config:
+    """Case ``index``'s run config (``sunsim campaign --config FILE --case K --print-config``): the base with the
+    case's values, through the run config's gate. ``sunsim.run`` of it gives exactly the case's row."""
+    c = load_campaign(campaign)
+    rc = _core.case_config(c._c, _case_index(c, index))
+    return _finish_config(rc, c.origin)
+
+
+def campaign_case(campaign: Union[PathLike, Mapping[str, Any], Campaign], index: int) -> "_core.CaseResult":
+    """Runs case ``index`` alone (one thread, as inside ``sunsim campaign``) and returns its result: status,
+    message, summary metrics and envelope values, picklable. What a worker of a distributed campaign runs;
+    :func:`campaign_tables` turns every case's result into the campaign's tables.
+
+    Raises:
+        ConfigError: ``index`` outside [0, cases). KeyboardInterrupt: Ctrl-C. (A case that fails records its
+        status and message in the result, it does not raise.)
+    """
+    c = load_campaign(campaign)
+    return _core.run_case(c._c, _case_index(c, index), c._igrf)
+
+
+def _ensure_dir(path: str) -> None:
+    """mkdir of the last folder only, as ``sunsim campaign`` (same messages)."""
+    if os.path.isdir(path):
+        return
+    if os.path.exists(path):
+        raise OutputError(f'output folder "{path}" exists and is not a folder')
+    parent = os.path.dirname(path) or "."
+    if not os.path.isdir(parent):
+        raise OutputError(f'output folder "{path}": its parent "{parent}" does not exist (sunsim creates only the '
+                          "last folder of the path)")
+    try:
+        os.mkdir(path)
+    except FileExistsError:
+        pass
+    except OSError as e:
+        raise OutputError(f'output folder "{path}" cannot be created: {e.strerror}') from None
+
+
+def _tables(c: Campaign, files: Tuple[str, str, str], output_dir: Optional[PathLike]):
+    cases_csv, campaign_json, envelope_csv = files
+    if output_dir is not None:
+        d = os.fspath(output_dir)
+        base = os.path.join(d, c.name)
+        _core.write_files_atomic([(base + ".cases.csv", cases_csv), (base + ".campaign.json", campaign_json),
+                                  (base + ".envelope.csv", envelope_csv)])
+    try:
+        import pandas as pd
+    except ImportError:
+        raise ImportError("sunsim.campaign returns a pandas DataFrame: pip install pandas") from None
+    import io
+
+    # Each number must be the double the C++ wrote (number_text: the shortest text that reads back exactly).
+    # pandas < 3: float_precision="round_trip" (Python's correctly rounded parser; the default "high" one is not
+    # guaranteed exact); pandas >= 3 deprecates the option, its default parser being the exact one.
+    exact = {} if int(pd.__version__.split(".")[0]) >= 3 else {"float_precision": "round_trip"}
+    cases = pd.read_csv(io.StringIO(cases_csv), **exact)
+    return cases, json.loads(campaign_json)
+
+
+def campaign_tables(campaign: Union[PathLike, Mapping[str, Any], Campaign], results: Iterable[Any],
+                    output_dir: Optional[PathLike] = None):
+    """The campaign's tables from every case's :func:`campaign_case` result (gathered from anywhere, any order):
+    the same ``(cases, statistics)`` as :func:`campaign`, and with ``output_dir`` the same three files.
+
+    Raises:
+        DataError: a case missing or given twice, or a result of another campaign.
+    """
+    c = load_campaign(campaign)
+    results = list(results)
+    for r in results:
+        if not isinstance(r, _core.CaseResult):
+            raise TypeError(f"campaign_tables: results are sunsim.campaign_case's results, got {type(r).__name__}")
+    if output_dir is not None:
+        _ensure_dir(os.fspath(output_dir))
+    return _tables(c, _core.campaign_files(c._c, results), output_dir)
+
+
+def _campaign_bar(name: str, total: int) -> Callable[[int, int, int], None]:
+    start = time.monotonic()
+
+    def show(done: int, total_: int, failed: int) -> None:
+        el = time.monotonic() - start
+        frac = done / total_ if total_ else 1.0
+        rem = el * (1 - frac) / frac if done else 0.0
+        width = 30
+        fill = int(frac * width + 0.5)
+        sys.stderr.write(f"\r{name} [{'#' * fill}{' ' * (width - fill)}] {done}/{total_} cases, {failed} failed  "
+                         f"elapsed {el:6.1f} s  remaining {rem:6.1f} s")
+        sys.stderr.flush()
+
+    return show
+
+
+def _jobs(jobs: Any) -> int:
+    """--jobs: an integer in [1, 4096] (the CLI's range and message); None: every core."""
+    if jobs is None:
+        return max(1, min(os.cpu_count() or 1, 4096))
+    if isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)):
+        raise ConfigError(f"--jobs: Value {jobs!r} not in range 1 to 4096 (an integer is needed, got "
+                          f"{type(jobs).__name__})")
+    if not 1 <= int(jobs) <= 4096:
+        raise ConfigError(f"--jobs: Value {int(jobs)} not in range 1 to 4096")
+    return int(jobs)
+
+
+def campaign(campaign_file_or_dict: Union[PathLike, Mapping[str, Any], Campaign], jobs: Optional[int] = None,
+             progress: Union[bool, Callable[[int, int, int], Any]] = False,
+             output_dir: Optional[PathLike] = None):
+    """Runs a Monte Carlo campaign or a parameter sweep, as ``sunsim campaign --config FILE``.
+
+    Args:
+        campaign_file_or_dict: a campaign file (JSON; its ``base`` path is relative to the file's folder, as for
+            the CLI), a dict with the same keys (a relative ``base`` path, and relative paths inside an inline
+            base, resolve against the **current directory**), or a :class:`Campaign`.
+        jobs: cases run at once, each on one thread (``--jobs``); None: every core.
+        progress: True for a progress bar on stderr (cases done, failures, elapsed and remaining time), or a
+            callable ``f(done, total, failed)`` called as cases end.
+        output_dir: if given, also writes ``NAME.cases.csv``, ``NAME.campaign.json`` and ``NAME.envelope.csv``
+            there, byte for byte the CLI's (the folder is created if its parent exists; with the campaign's
+            ``outputs.case_csv``, each case's CSV goes to ``NAME.cases/``). None writes no file. No journal is
+            kept: an interrupted call is not resumed.
+
+    Returns:
+        ``(cases, statistics)``: ``cases`` a ``pandas.DataFrame``, the table of ``NAME.cases.csv`` (one row per
+        case: index, seed, status, the dispersed and swept values, every summary metric, message), equal to
+        ``pandas.read_csv(NAME.cases.csv, float_precision="round_trip")`` of the CLI's file value for value;
+        ``statistics`` the dict of ``NAME.campaign.json`` (per metric count, never, mean, std, min, P1 ... P99,
+        max; each criterion's success rate and Wilson interval; status counts; the campaign and base config).
+
+    Raises:
+        ConfigError: a bad campaign (unknown distribution or key, a key path not in the base, sigma < 0,
+            lo >= hi, ...) or a bad ``jobs`` (not an integer, or outside [1, 4096]): the CLI's message, before
+            anything runs. (A case that fails is a row with its status and message, it does not raise.)
+        KeyboardInterrupt: Ctrl-C: the cases stop at their next step, no file is written.
+        OutputError: ``output_dir`` cannot be made or written.
+    """
+    n_jobs = _jobs(jobs)
+    c = load_campaign(campaign_file_or_dict)
+    if progress is True:
+        bar = _campaign_bar(c.name, c.cases)
+    elif progress is False or progress is None:
+        bar = None
+    elif callable(progress):
+        bar = progress
+    else:
+        raise TypeError(f"campaign: progress must be a bool or a callable, got {type(progress).__name__}")
+    case_csv_dir = ""
+    if output_dir is not None:
+        _ensure_dir(os.fspath(output_dir))
+        if c._c.case_csv:
+            case_csv_dir = os.path.join(os.fspath(output_dir), c.name + ".cases")
+            _ensure_dir(case_csv_dir)
+    callback = None if bar is None else (lambda done, failed: bar(done, c.cases, failed))
+    files = _core.run_campaign(c._c, n_jobs, c._igrf, callback, case_csv_dir)
+    if progress is True:
+        sys.stderr.write("\n")
+    return _tables(c, files, output_dir)

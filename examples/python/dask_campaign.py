@@ -1,62 +1,61 @@
-"""Runs a set of sunsim cases on a dask.distributed cluster and gathers their summaries into a table.
+"""Runs a sunsim campaign's cases on a dask.distributed cluster and gives the table of `sunsim campaign`.
 
-Usage:  python examples/python/dask_campaign.py [--workers 2] [--duration 3600]
-        (a LocalCluster on this machine; pass a scheduler address with --scheduler to use a real cluster)
+Usage:  python examples/python/dask_campaign.py CAMPAIGN.json [--workers 2] [--output-dir DIR]
+        (a LocalCluster of worker processes on this machine; --scheduler ADDRESS uses a running cluster)
 
-The cases here are the shipped case4000 config with the pointing gain kp swept (the C++ `sunsim campaign`, with
-its own dispersions and statistics, is not in this build: sunsim.campaign raises NotImplementedError). Each case
-is `dask.delayed(sunsim.run)(config)`: a run is a pure function of its config, so it may run on any worker; only
-its summary comes back. The table is the same whatever the number of workers (the test checks it against runs in
-this process).
+The campaign is validated here (sunsim.load_campaign: the CLI's gate), sent once to every worker
+(client.scatter), and each task runs one case, `sunsim.campaign_case(campaign, i)`: a case is a pure function of
+(campaign file, i), so it may run on any worker, and only its result (status, summary metrics, envelope values)
+comes back. `sunsim.campaign_tables` then builds the cases table and the statistics from the results, in any order
+of completion: the same DataFrame and dict as `sunsim.campaign`, and with --output-dir the same three files as
+`sunsim campaign --config CAMPAIGN.json` byte for byte, whatever the number of workers (the test compares with
+the CLI's cases.csv).
+
+On a real cluster the workers re-read the campaign's base config from its path: keep the campaign file and its
+base on a filesystem every worker sees, at the same path (as for Slurm, README "Shards and Slurm"), and sunsim
+installed in every worker's environment.
 """
 from __future__ import annotations
 
 import argparse
-from typing import Any, Dict, List, Sequence
+from typing import Any, Dict, Optional, Tuple
 
-import dask
 import pandas as pd
 
 import sunsim
 
 
-def gain_cases(base: sunsim.Config, kp_values: Sequence[float]) -> List[sunsim.Config]:
-    """One config per gain: the base config with controller.kp_Nm_rad = kp and the name case_<k>."""
-    return [sunsim.load_config(base, {"controller.kp_Nm_rad": kp, "name": f"case_{k}"})
-            for k, kp in enumerate(kp_values)]
-
-
-def run_cases(configs: Sequence[sunsim.Config], client: Any = None) -> pd.DataFrame:
-    """Runs every config (on `client`'s cluster, or dask's default scheduler) and returns one row per case:
-    the case's kp and its summary keys, in the order of `configs`."""
-    summaries = [dask.delayed(sunsim.run)(cfg).summary for cfg in configs]
-    if client is not None:
-        results: List[Dict[str, Any]] = client.gather(client.compute(summaries))
-    else:
-        results = list(dask.compute(*summaries))
-    rows = []
-    for cfg, summary in zip(configs, results):
-        rows.append({"case": cfg.name, "kp_Nm_rad": cfg.resolved["controller"]["kp_Nm_rad"], **summary})
-    return pd.DataFrame(rows).drop(columns=["wall_s"]).set_index("case")
+def run_campaign(campaign: Any, client: Any, output_dir: Optional[str] = None) -> Tuple[pd.DataFrame, Dict]:
+    """Runs every case of `campaign` (a path, a dict or a sunsim.Campaign) on `client`'s cluster, one task per
+    case, and returns `(cases, statistics)` as sunsim.campaign does (and, with `output_dir`, its three files)."""
+    c = sunsim.load_campaign(campaign)  # a bad campaign is refused here, before any task is sent
+    shared = client.scatter(c, broadcast=True)  # parsed once per worker, not once per task
+    futures = client.map(sunsim.campaign_case, [shared] * c.cases, range(c.cases), pure=False)
+    results = client.gather(futures)
+    return sunsim.campaign_tables(c, results, output_dir=output_dir)
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--duration", type=float, default=3600.0, help="simulated seconds per case")
-    ap.add_argument("--scheduler", default=None, help="address of an existing dask scheduler")
+    ap.add_argument("campaign", help="a campaign file (as sunsim campaign --config)")
+    ap.add_argument("--workers", type=int, default=2, help="worker processes of the LocalCluster (default 2)")
+    ap.add_argument("--scheduler", default=None, help="address of a running dask scheduler instead")
+    ap.add_argument("--output-dir", default=None, help="also write NAME.cases.csv, .campaign.json, .envelope.csv")
     args = ap.parse_args()
     from dask.distributed import Client, LocalCluster
 
-    base = sunsim.load_config(sunsim.CONFIGS_DIR / "case4000.json", {"duration_s": args.duration})
-    configs = gain_cases(base, [0.1, 0.2, 0.3, 0.4, 0.6, 0.8])
     if args.scheduler:
         client = Client(args.scheduler)
     else:
-        client = Client(LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True))
+        client = Client(LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                                     dashboard_address=None))
     with client:
-        table = run_cases(configs, client)
-    print(table[["kp_Nm_rad", "t_acq_1deg_s", "t_acq_0p1deg_s", "max_wheel_rpm", "final_point_err_deg"]])
+        cases, stats = run_campaign(args.campaign, client, args.output_dir)
+    print(cases.drop(columns=["message"]).to_string(max_rows=20))
+    for name, crit in stats["criteria"].items():
+        lo, hi = crit["wilson95"]
+        print(f"{name}: {crit['successes']}/{crit['trials']} = {100 * crit['rate']:.1f} % "
+              f"(Wilson 95 %: {100 * lo:.1f}-{100 * hi:.1f} %)")
 
 
 if __name__ == "__main__":

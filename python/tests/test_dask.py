@@ -1,12 +1,18 @@
 """examples/python/dask_campaign.py on a dask.distributed LocalCluster of 2 worker processes.
 
-Four cases (kp swept, 10 min each) run on the cluster give the same table, value for value, as the same cases
-run here one by one with sunsim.run (runs are pure functions of their config: the worker does not matter).
+A 6-case campaign (campaign_acq4000.json's dispersions and criteria, base case4000.json shortened to 600 s) run one
+case per task on the cluster gives the CLI's table exactly: its DataFrame equals `sunsim campaign`'s cases.csv read
+by pandas (each number exact), its statistics the CLI's campaign.json, and the three files it writes are the
+CLI's byte for byte (cases are pure functions of (campaign, i): the worker does not matter; no tolerance).
 """
 import importlib.util
+import json
 
 import pandas as pd
 import pytest
+
+from conftest import run_cli
+from test_campaign import NAME, OUTPUTS, read_cases, write_campaign
 
 
 def load_example(root):
@@ -16,18 +22,18 @@ def load_example(root):
     return mod
 
 
-def test_dask_cluster_gives_the_local_table(root):
+def test_dask_cluster_gives_the_cli_table(root, cli, tmp_path):
     distributed = pytest.importorskip("dask.distributed")
-    import sunsim
 
+    path = write_campaign(root, tmp_path, cases=6, duration_s=600)
+    run_cli(cli, "campaign", "--config", str(path), "--output-dir", str(tmp_path / "cli"), "-q")
     ex = load_example(root)
-    base = sunsim.load_config(root / "configs" / "case4000.json", {"duration_s": 600})
-    configs = ex.gain_cases(base, [0.1, 0.3, 0.5, 0.8])
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as c:
         with distributed.Client(c) as client:
             assert len(client.scheduler_info()["workers"]) == 2
-            table = ex.run_cases(configs, client)
-    local = pd.DataFrame([{"case": cfg.name, "kp_Nm_rad": cfg.resolved["controller"]["kp_Nm_rad"],
-                           **sunsim.run(cfg).summary} for cfg in configs]).drop(columns=["wall_s"]).set_index("case")
-    assert list(table.index) == ["case_0", "case_1", "case_2", "case_3"]
-    pd.testing.assert_frame_equal(table, local, check_exact=True)
+            cases, stats = ex.run_campaign(path, client, output_dir=tmp_path / "dask")
+    assert list(cases["index"]) == list(range(6))
+    pd.testing.assert_frame_equal(cases, read_cases(tmp_path / "cli" / (NAME + ".cases.csv")), check_exact=True)
+    assert stats == json.loads((tmp_path / "cli" / (NAME + ".campaign.json")).read_text())
+    for suffix in OUTPUTS:
+        assert (tmp_path / "dask" / (NAME + suffix)).read_bytes() == (tmp_path / "cli" / (NAME + suffix)).read_bytes()

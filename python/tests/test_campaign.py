@@ -138,7 +138,9 @@ def test_per_case_api_gives_the_campaign(small, cli):
     assert stats == json.loads((cli_dir / (NAME + ".campaign.json")).read_text())
     row = cases.set_index("index").loc[k]
     summary = sunsim.run(sunsim.campaign_config(c, k)).summary
-    assert all(row[m] == summary[m] for m in c.metric_names)
+    for m in c.metric_names:  # an array's elements are columns key[i]
+        key, _, i = m.partition("[")
+        assert row[m] == (summary[key][int(i[:-1])] if i else summary[key]), m
     with pytest.raises(sunsim.DataError, match="case 0 has no result"):
         sunsim.campaign_tables(c, results[:-1])
     with pytest.raises(sunsim.ConfigError, match=f"case {CASES} is not allowed"):

@@ -16,6 +16,7 @@ Every comparison is exact: the same library computes the same doubles, so there 
    not in the base, sigma < 0, jobs of a wrong type or out of [1, 4096]; nothing is written.
 6. Ctrl-C (SIGINT in the process) during a campaign raises KeyboardInterrupt within 3 s, writes no file, and the
    next campaign works.
+7. The GIL is released: while a campaign runs in a thread, the main thread keeps executing Python.
 """
 import csv
 import json
@@ -206,3 +207,16 @@ def test_sigint_stops_a_campaign(root, tmp_path):
     assert os.listdir(tmp_path / "out") == []
     cases, _ = sunsim.campaign(write_campaign(root, tmp_path, cases=2, duration_s=10), jobs=2)
     assert list(cases["status"]) == ["ok", "ok"]
+
+
+def test_python_runs_while_a_campaign_runs(root, tmp_path):
+    path = write_campaign(root, tmp_path, cases=2, duration_s=86400)  # ~1 s a case
+    out = []
+    worker = threading.Thread(target=lambda: out.append(sunsim.campaign(path, jobs=1)))
+    worker.start()
+    count = 0
+    while worker.is_alive() and count < 10_000_000:
+        count += 1
+    worker.join()
+    assert count > 1000  # the GIL held by the campaign would leave the loop blocked until it ends
+    assert list(out[0][0]["status"]) == ["ok", "ok"]

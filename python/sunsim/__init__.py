@@ -553,7 +553,7 @@ def campaign_config(campaign: Union[PathLike, Mapping[str, Any], Campaign], inde
     return _finish_config(rc, c.origin)
 
 
-def campaign_case(campaign: Union[PathLike, Mapping[str, Any], Campaign], index: int) -> "_core.CaseResult":
+def campaign_case(campaign: Union[PathLike, Mapping[str, Any], Campaign], index: int) -> CaseResult:
     """Runs case ``index`` alone (one thread, as inside ``sunsim campaign``) and returns its result: status,
     message, summary metrics and envelope values, picklable. What a worker of a distributed campaign runs;
     :func:`campaign_tables` turns every case's result into the campaign's tables.

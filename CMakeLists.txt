@@ -62,6 +62,11 @@ target_link_libraries(adcs
           SUNDIALS::sunnonlinsolfixedpoint_shared ERFA::erfa
           $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only: not needed by an installed consumer
 target_compile_options(adcs PRIVATE ${SUNSIM_WARNINGS})
+# The batched IGRF (src/igrf.cpp) is bit-identical to the point-by-point one only if no multiply-add is fused:
+# said explicitly for this file, whatever the compiler's default (GCC's in GNU mode, Clang's: contraction on).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+endif()
 add_library(adcs::adcs ALIAS adcs)  # the same name as the installed package's target
 
 # --- app -----------------------------------------------------------------------

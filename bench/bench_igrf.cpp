@@ -5,12 +5,17 @@
 // and the same for synth (validated public entry, degrees) and for a date of a degree-10 interval (1950.0; the sum
 // runs to degree 13 over zeros, so it costs the same). Five repeats of
 // each; the median is reported. A checksum of all results keeps the compiler from removing the work.
-// Target (the simulation's budget): <= 0.3 us per evaluation of field_ned_nT.
+// Then the batched form the run uses (field_ned_nT_batch over blocks of 4096 points whose dates advance as a
+// run's samples do, from 2022.42, with the sines and cosines given), per kernel this CPU runs, beside the
+// single-point form with the same inputs (field_ned_nT from sines and cosines), and their ratio.
+// Targets (issue 15): single point <= 0.20 us, batched (amortised) <= 0.08 us per evaluation.
 // Output: a table, then one machine-readable line `BENCH igrf_us_per_eval=... ...`.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "adcs/igrf.hpp"
@@ -88,6 +93,57 @@ int main() {
   const Timing t_synth = time_median(repeats, n, validated);
   const Timing t_deg10 = time_median(repeats, n, hot(1950.0));
 
+  // The batched form: structure-of-arrays inputs, dates 0.1 s apart (a 10-Hz run's samples).
+  std::vector<double> year(n_points), sin_lat(n_points), cos_lat(n_points), sin_lon(n_points), cos_lon(n_points),
+      h(n_points);
+  for (std::size_t i = 0; i < n_points; ++i) {
+    year[i] = 2022.42 + double(i) * 0.1 / (365.25 * 86400.0);
+    sin_lat[i] = std::sin(pts[i].lat);
+    cos_lat[i] = std::cos(pts[i].lat);
+    sin_lon[i] = std::sin(pts[i].lon);
+    cos_lon[i] = std::cos(pts[i].lon);
+    h[i] = pts[i].h;
+  }
+  const adcs::IgrfModel::Points points{year.data(), sin_lat.data(), cos_lat.data(), sin_lon.data(),
+                                       cos_lon.data(), h.data()};
+  std::vector<adcs::Vec3> out(n_points);
+  auto single_trig = [&](std::size_t count) {
+    double acc = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t j = i % n_points;
+      const adcs::Vec3 b = model.field_ned_nT(year[j], sin_lat[j], cos_lat[j], sin_lon[j], cos_lon[j], h[j]);
+      acc += b.x() + 1e-3 * b.y() + 1e-6 * b.z();
+    }
+    checksum += acc;
+  };
+  using Kernel = adcs::IgrfModel::Kernel;
+  auto batched = [&](Kernel k) {
+    return [&, k](std::size_t count) {
+      double acc = 0;
+      for (std::size_t done = 0; done < count; done += n_points) {
+        model.field_ned_nT_batch(n_points, points, out.data(), k);
+        acc += out[done % 7].x();
+      }
+      checksum += acc;
+    };
+  };
+  const Timing t_single = time_median(repeats, n, single_trig);
+  struct KernelRow {
+    const char* name;
+    Kernel kernel;
+  };
+  const KernelRow kernel_rows[] = {{"field_ned_nT_batch, automatic", Kernel::automatic},
+                                   {"field_ned_nT_batch, avx2 (4 lanes)", Kernel::avx2},
+                                   {"field_ned_nT_batch, portable (2 lanes)", Kernel::portable},
+                                   {"field_ned_nT_batch, scalar", Kernel::scalar}};
+  std::vector<std::pair<const char*, Timing>> t_batch;
+  for (const KernelRow& kr : kernel_rows) {
+    if (!adcs::IgrfModel::kernel_available(kr.kernel)) continue;
+    const std::size_t nb = (n / n_points + 1) * n_points;  // whole blocks
+    t_batch.emplace_back(kr.name, time_median(repeats, nb, batched(kr.kernel)));
+  }
+  const char* chosen = adcs::IgrfModel::kernel_chosen() == Kernel::avx2 ? "avx2" : "portable";
+
   std::printf("IGRF-13 synthesis, %zu evaluations x %d repeats (median), %zu geodetic points, h 300-800 km\n", n,
               repeats, n_points);
   std::printf("%-40s %14s %16s %14s\n", "entry", "evals/s", "us/eval median", "us/eval best");
@@ -97,9 +153,17 @@ int main() {
   row("field_ned_nT, 2022.42 (degree 13)", t_hot);
   row("synth (validated, degrees), 2022.42", t_synth);
   row("field_ned_nT, 1950.0 (degree-10 interval)", t_deg10);
+  row("field_ned_nT, sines and cosines given", t_single);
+  for (const auto& [name, t] : t_batch) row(name, t);
+  const double batch_us = t_batch.front().second.us_per_eval;
+  std::printf("batched (automatic = %s) against the single point with the same inputs: %.2fx faster\n", chosen,
+              t_single.us_per_eval / batch_us);
   std::printf("checksum %.17g\n", checksum);
   std::printf("BENCH igrf_us_per_eval=%.4f igrf_evals_per_s=%.4g igrf_us_per_eval_best=%.4f "
-              "igrf_synth_us_per_eval=%.4f igrf_deg10_us_per_eval=%.4f target_us_per_eval=0.3\n",
-              t_hot.us_per_eval, t_hot.evals_per_s, t_hot.us_best, t_synth.us_per_eval, t_deg10.us_per_eval);
+              "igrf_synth_us_per_eval=%.4f igrf_deg10_us_per_eval=%.4f igrf_single_trig_us_per_eval=%.4f "
+              "igrf_batch_us_per_eval=%.4f igrf_batch_kernel=%s igrf_batch_speedup=%.2f "
+              "target_single_us_per_eval=0.20 target_batch_us_per_eval=0.08\n",
+              t_hot.us_per_eval, t_hot.evals_per_s, t_hot.us_best, t_synth.us_per_eval, t_deg10.us_per_eval,
+              t_single.us_per_eval, batch_us, chosen, t_single.us_per_eval / batch_us);
   return 0;
 }

@@ -78,8 +78,7 @@ Environment::~Environment() = default;
 
 double Environment::tle_offset() const { return src_->tsince0; }
 
-EnvironmentSample Environment::at(double t) const {
-  EnvironmentSample env;
+void Environment::orbit_and_point(double t, EnvironmentSample& env, FieldPoint& fp) const {
   if (src_->two_body) {
     env.orbit = src_->two_body->at(t);
   } else {
@@ -100,10 +99,45 @@ EnvironmentSample Environment::at(double t) const {
   const Vec3 r_e = env.D_e_i * env.orbit.r_i;
   const Geodetic g = ecef_to_geodetic(r_e);
   // The sines and cosines once for IGRF and D_n_e; the longitude's straight from r_e (no trigonometry).
-  const double sl = std::sin(g.lat), cl = std::cos(g.lat);
+  fp.sin_lat = std::sin(g.lat);
+  fp.cos_lat = std::cos(g.lat);
   const double p = std::hypot(r_e.x(), r_e.y());
-  const double so = p > 0 ? r_e.y() / p : 0.0, co = p > 0 ? r_e.x() / p : 1.0;
-  const Vec3 b_n_nT = igrf_.field_ned_nT(decimal_year(jd), sl, cl, so, co, g.h);
+  fp.sin_lon = p > 0 ? r_e.y() / p : 0.0;
+  fp.cos_lon = p > 0 ? r_e.x() / p : 1.0;
+  fp.h = g.h;
+  fp.year_dec = decimal_year(jd);
+}
+
+EnvironmentSample Environment::at(double t) const {
+  EnvironmentSample env;
+  FieldPoint fp;
+  orbit_and_point(t, env, fp);
+  const Vec3 b_n_nT = igrf_.field_ned_nT(fp.year_dec, fp.sin_lat, fp.cos_lat, fp.sin_lon, fp.cos_lon, fp.h);
+  complete(t, fp, b_n_nT, env);
+  return env;
+}
+
+void Environment::at_many(const double* t, std::size_t n, EnvironmentSample* out) const {
+  // The field's inputs as arrays (IgrfModel::Points), filled sample by sample.
+  std::vector<double> year(n), sin_lat(n), cos_lat(n), sin_lon(n), cos_lon(n), h(n);
+  std::vector<FieldPoint> fps(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    orbit_and_point(t[i], out[i], fps[i]);
+    year[i] = fps[i].year_dec;
+    sin_lat[i] = fps[i].sin_lat;
+    cos_lat[i] = fps[i].cos_lat;
+    sin_lon[i] = fps[i].sin_lon;
+    cos_lon[i] = fps[i].cos_lon;
+    h[i] = fps[i].h;
+  }
+  std::vector<Vec3> b_n_nT(n);
+  igrf_.field_ned_nT_batch(n, {year.data(), sin_lat.data(), cos_lat.data(), sin_lon.data(), cos_lon.data(), h.data()},
+                           b_n_nT.data());
+  for (std::size_t i = 0; i < n; ++i) complete(t[i], fps[i], b_n_nT[i], out[i]);
+}
+
+void Environment::complete(double t, const FieldPoint& fp, const Vec3& b_n_nT, EnvironmentSample& env) const {
+  const double sl = fp.sin_lat, cl = fp.cos_lat, so = fp.sin_lon, co = fp.cos_lon;
   const Mat3 D_n_e = dcm_ned_from_ecef(sl, cl, so, co);
   env.b_i = env.D_e_i.transpose() * (D_n_e.transpose() * (b_n_nT * units::nT));
   // The Sun: fixed at the epoch (the assignment: the Earth -> Sun direction), or moving (then seen from the
@@ -115,7 +149,7 @@ EnvironmentSample Environment::at(double t) const {
     r_sun_i = env.s_i * env.sun_distance;
   } else {
     if (s_.sun_model == SunModel::almanac) {
-      const SunVector sv = sun_vector(jd);
+      const SunVector sv = sun_vector(jd_add_seconds(jd0_, t));
       r_sun_i = sv.s_i * (sv.dist_au * au);
     } else {  // linear between the ERFA nodes (see erfa_step)
       const auto& nodes = src_->erfa_nodes;
@@ -129,8 +163,7 @@ EnvironmentSample Environment::at(double t) const {
     env.s_i = d / env.sun_distance;
   }
   env.sun_fraction = s_.eclipse_model == EclipseModel::none ? 1.0 : shadow_function(s_.eclipse_model, env.orbit.r_i, r_sun_i);
-  if (s_.density) env.density = exponential_density(g.h);
-  return env;
+  if (s_.density) env.density = exponential_density(fp.h);
 }
 
 EnvironmentStream::EnvironmentStream(const Environment& env, double dt, long n, bool ahead)
@@ -159,10 +192,12 @@ const EnvironmentSample& EnvironmentStream::at(long k) {
 }
 
 std::vector<EnvironmentSample> EnvironmentStream::compute(long b) const {
-  std::vector<EnvironmentSample> out;
   const long k0 = b * block, k1 = std::min(n_ + 1, k0 + block);
-  out.reserve(static_cast<std::size_t>(k1 - k0));
-  for (long k = k0; k < k1; ++k) out.push_back(env_.at(static_cast<double>(k) * dt_));
+  const std::size_t n = static_cast<std::size_t>(std::max(0L, k1 - k0));
+  std::vector<double> t(n);
+  for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<double>(k0 + static_cast<long>(i)) * dt_;
+  std::vector<EnvironmentSample> out(n);
+  env_.at_many(t.data(), n, out.data());
   return out;
 }
 

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -403,6 +404,205 @@ Vec3 IgrfModel::field_ned_nT(double year_dec, double sin_lat, double cos_lat, do
   const IgrfField b =
       eval_geodetic<false>(iv, year_dec - epochs_[iv], units::m_to_km(h_m), cos_lat, sin_lat, cos_lon, sin_lon);
   return Vec3(b.x, b.y, b.z);
+}
+
+// --- the batched form ---------------------------------------------------------------------------------------
+// SIMD across points: each lane of a W-wide vector holds one point and does, operation for operation, what the
+// scalar code above does for it (the scalar code's (g, h) pairs become separate g and h accumulators, added at
+// the end as the pair's .sum() does). IEEE arithmetic is lane-wise and correctly rounded, so the results are the
+// scalar ones bit for bit, provided that no multiply-add is fused: this file is compiled with -ffp-contract=off
+// (CMakeLists.txt) and the AVX2 kernel's target does not include FMA. The lanes are GCC/Clang vector extensions,
+// which compile to SSE2 in the portable kernel and to AVX in the one with target("avx2"), from one source.
+
+#if defined(__GNUC__)
+#define SUNSIM_IGRF_LANES 1
+#define SUNSIM_IGRF_INLINE inline __attribute__((always_inline))
+namespace {
+template <int W>
+struct LanesOf;
+template <>
+struct LanesOf<2> {
+  typedef double type __attribute__((vector_size(16)));
+};
+template <>
+struct LanesOf<4> {
+  typedef double type __attribute__((vector_size(32)));
+};
+}  // namespace
+#else
+#define SUNSIM_IGRF_LANES 0
+#define SUNSIM_IGRF_INLINE inline
+#endif
+
+#if SUNSIM_IGRF_LANES
+template <int W>
+SUNSIM_IGRF_INLINE void IgrfModel::lanes_geodetic(std::size_t iv, const double* dt_in, const double* alt_in,
+                                                  const double* st_in, const double* ct_in, const double* cl_in,
+                                                  const double* sl_in, Vec3* out) const {
+  using V = typename LanesOf<W>::type;
+  V dt, alt, st, ct, cl, sl;  // W consecutive doubles each (unaligned loads)
+  std::memcpy(&dt, dt_in, sizeof dt);
+  std::memcpy(&alt, alt_in, sizeof alt);
+  std::memcpy(&st, st_in, sizeof st);
+  std::memcpy(&ct, ct_in, sizeof ct);
+  std::memcpy(&cl, cl_in, sizeof cl);
+  std::memcpy(&sl, sl_in, sizeof sl);
+  const V zero = {};  // +0 in every lane
+  const V one_v = zero + 1.0;
+  // eval_geodetic: geodetic -> geocentric [2] (a scalar operand of a vector operation is taken in every lane).
+  const V one = a2 * st * st;
+  const V two = b2 * ct * ct;
+  const V three = one + two;
+  V rho = three;
+  for (int l = 0; l < W; ++l) rho[l] = std::sqrt(three[l]);
+  const V r2 = alt * (alt + 2.0 * rho) + (a2 * one + b2 * two) / three;
+  V r = r2;
+  for (int l = 0; l < W; ++l) r[l] = std::sqrt(r2[l]);
+  const V cd = (alt + rho) / r;
+  const V sd = (a2 - b2) / rho * ct * st / r;
+  const V ct_c = ct * cd - st * sd;
+  const V st_c = st * cd + ct * sd;
+
+  // sum_geocentric<false> with (r, st_c, ct_c, cl, sl): the same statements, lane-wise.
+  constexpr int nmax = degree_capacity;
+  const Coef* c = coef_.data() + iv * slot_count;
+  V csc[slots], css[slots];  // cos m phi, sin m phi by angle addition
+  V mc[slots], ms[slots];    // m sin m phi, -m cos m phi
+  csc[0] = one_v;
+  css[0] = zero;
+  SUNSIM_IGRF_UNROLL
+  for (int m = 1; m <= nmax; ++m) {
+    csc[m] = csc[m - 1] * cl - css[m - 1] * sl;
+    css[m] = css[m - 1] * cl + csc[m - 1] * sl;
+    mc[m] = static_cast<double>(m) * css[m];
+    ms[m] = static_cast<double>(-m) * csc[m];
+  }
+  V pt[slot_count];
+  pt[0] = one_v;
+  const V ratio = reference_radius_km / r;
+  V rr = ratio * ratio;
+  V x = zero, y = zero, z = zero;
+  SUNSIM_IGRF_UNROLL
+  for (int n = 1; n <= nmax; ++n) {
+    const int k0 = slot(n, 0), k1 = slot(n - 1, 0);
+    const int k2 = n >= 2 ? slot(n - 2, 0) : 0;
+    const V p0 = rec_a_[k0] * ct_c * pt[k1] - rec_b_[k0] * pt[k2];
+    pt[k0] = p0;
+    V s_g = zero, s_h = zero, e_g = zero, e_h = zero, w_g = zero, w_h = zero;
+    SUNSIM_IGRF_UNROLL
+    for (int m = 1; m <= n; ++m) {
+      const int k = k0 + m;
+      V pk;
+      if (m < n)
+        pk = rec_a_[k] * ct_c * pt[k1 + m] - rec_b_[k] * pt[k2 + m];
+      else
+        pk = n == 1 ? one_v : rec_a_[k] * st_c * pt[k1 + n - 1];
+      pt[k] = pk;
+      const Coef& cf = c[k];
+      const V gh_g = cf.g + dt * cf.dg;  // [1, Eq. 2]
+      const V gh_h = cf.h + dt * cf.dh;
+      const V ghc_g = gh_g * csc[m];
+      const V ghc_h = gh_h * css[m];
+      s_g += ghc_g * pk;
+      s_h += ghc_h * pk;
+      e_g += gh_g * mc[m] * pk;
+      e_h += gh_h * ms[m] * pk;
+      if (m < n) {
+        const V ep = deriv_e_[k] * pt[k1 + m];
+        w_g += ghc_g * ep;
+        w_h += ghc_h * ep;
+      }
+    }
+    const V s_n = s_g + s_h;
+    const Coef& c0 = c[k0];
+    const V g0 = c0.g + dt * c0.dg;
+    const V xn = static_cast<double>(n) * ct_c * s_n - (w_g + w_h) - g0 * deriv_0_[n] * st_c * pt[k0 + 1];
+    const V zn = g0 * p0 + st_c * s_n;
+    rr *= ratio;
+    x += rr * xn;
+    y += rr * (e_g + e_h);
+    z -= rr * static_cast<double>(n + 1) * zn;
+  }
+  // Back to the geodetic frame [2].
+  const V bx = x * cd + z * sd;
+  const V bz = z * cd - x * sd;
+  for (int l = 0; l < W; ++l) out[l] = Vec3(bx[l], y[l], bz[l]);
+}
+#endif
+
+template <int W>
+SUNSIM_IGRF_INLINE void IgrfModel::batch_kernel(std::size_t count, const Points& p, Vec3* b_n_nT) const {
+  std::size_t i = 0;
+#if SUNSIM_IGRF_LANES
+  for (; i + W <= count; i += W) {
+    const std::size_t iv = interval_at(p.year_dec[i]);
+    bool same = true;
+    double dt[W], alt_km[W];
+    for (int l = 0; l < W; ++l) {
+      same = same && interval_at(p.year_dec[i + l]) == iv;
+      dt[l] = p.year_dec[i + l] - epochs_[iv];
+      alt_km[l] = units::m_to_km(p.h_m[i + l]);
+    }
+    if (same) {  // colatitude = pi/2 - lat: sin(colat) = cos(lat), cos(colat) = sin(lat), as field_ned_nT
+      lanes_geodetic<W>(iv, dt, alt_km, p.cos_lat + i, p.sin_lat + i, p.cos_lon + i, p.sin_lon + i, b_n_nT + i);
+    } else {
+      for (int l = 0; l < W; ++l)
+        b_n_nT[i + l] = field_ned_nT(p.year_dec[i + l], p.sin_lat[i + l], p.cos_lat[i + l], p.sin_lon[i + l],
+                                     p.cos_lon[i + l], p.h_m[i + l]);
+    }
+  }
+#endif
+  for (; i < count; ++i)
+    b_n_nT[i] = field_ned_nT(p.year_dec[i], p.sin_lat[i], p.cos_lat[i], p.sin_lon[i], p.cos_lon[i], p.h_m[i]);
+}
+
+void IgrfModel::batch_portable(std::size_t count, const Points& p, Vec3* b_n_nT) const {
+  batch_kernel<2>(count, p, b_n_nT);
+}
+
+#if SUNSIM_IGRF_LANES && (defined(__x86_64__) || defined(__i386__))
+#define SUNSIM_IGRF_AVX2 1
+// AVX2 without FMA (see above); the model's data and the inlined kernel are the same as the portable one's.
+__attribute__((target("avx2"))) void IgrfModel::batch_avx2(std::size_t count, const Points& p,
+                                                           Vec3* b_n_nT) const {
+  batch_kernel<4>(count, p, b_n_nT);
+}
+#else
+#define SUNSIM_IGRF_AVX2 0
+void IgrfModel::batch_avx2(std::size_t count, const Points& p, Vec3* b_n_nT) const {
+  batch_portable(count, p, b_n_nT);  // never chosen: kernel_available(avx2) is false here
+}
+#endif
+
+bool IgrfModel::kernel_available(Kernel kernel) {
+  if (kernel != Kernel::avx2) return true;
+#if SUNSIM_IGRF_AVX2
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
+#endif
+}
+
+IgrfModel::Kernel IgrfModel::kernel_chosen() {
+  return kernel_available(Kernel::avx2) ? Kernel::avx2 : Kernel::portable;
+}
+
+void IgrfModel::field_ned_nT_batch(std::size_t count, const Points& p, Vec3* b_n_nT, Kernel kernel) const {
+  if (kernel == Kernel::automatic) kernel = kernel_chosen();
+  switch (kernel) {
+    case Kernel::scalar:
+      for (std::size_t i = 0; i < count; ++i)
+        b_n_nT[i] = field_ned_nT(p.year_dec[i], p.sin_lat[i], p.cos_lat[i], p.sin_lon[i], p.cos_lon[i], p.h_m[i]);
+      return;
+    case Kernel::avx2:
+      if (!kernel_available(Kernel::avx2))
+        throw ConfigError("igrf: kernel avx2 forced on a CPU without AVX2; allowed here: scalar, portable");
+      batch_avx2(count, p, b_n_nT);
+      return;
+    default:
+      batch_portable(count, p, b_n_nT);
+      return;
+  }
 }
 
 }  // namespace adcs

@@ -9,6 +9,9 @@
 // 5. Malformed tables: DataError naming the file and the line. Bad arguments: ConfigError with value and range.
 // 6. field_ned_nT (the simulation's hot path) equals synth(itype 1).
 // 7. The real binary: stdin -> stdout, errors name the stdin line and give the documented exit codes.
+// 8. field_ned_nT_batch (the batched, SIMD form) equals field_ned_nT bit for bit on every kernel this CPU runs
+//    (scalar, portable, avx2, automatic): 100 000 random points along dates 1995-2030, 20 000 with random dates
+//    (groups across epochs), the poles exactly, and the inputs of the 212 official reference vectors.
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
@@ -326,6 +329,127 @@ TEST_CASE("igrf: field_ned_nT equals synth(itype 1)", "[igrf]") {
         }
       }
     }
+  }
+}
+
+namespace {
+
+/// Inputs of field_ned_nT_batch as arrays (what IgrfModel::Points points into).
+struct BatchInput {
+  std::vector<double> year, sin_lat, cos_lat, sin_lon, cos_lon, h;
+  void add(double y, double lat, double lon, double h_m) {
+    year.push_back(y);
+    sin_lat.push_back(std::sin(lat));
+    cos_lat.push_back(std::cos(lat));
+    sin_lon.push_back(std::sin(lon));
+    cos_lon.push_back(std::cos(lon));
+    h.push_back(h_m);
+  }
+  IgrfModel::Points points() const {
+    return {year.data(), sin_lat.data(), cos_lat.data(), sin_lon.data(), cos_lon.data(), h.data()};
+  }
+};
+
+/// The kernels this CPU runs (avx2 only where it has AVX2: then said once).
+std::vector<IgrfModel::Kernel> kernels_here() {
+  using K = IgrfModel::Kernel;
+  std::vector<K> ks = {K::automatic, K::scalar, K::portable};
+  if (IgrfModel::kernel_available(K::avx2))
+    ks.push_back(K::avx2);
+  else
+    WARN("this CPU has no AVX2: the avx2 kernel is not tested here");
+  return ks;
+}
+
+/// Number of points whose batched field differs in any bit-visible way (==) from field_ned_nT's, per kernel.
+long batch_mismatches(const IgrfModel& model, const BatchInput& in, IgrfModel::Kernel kernel) {
+  const std::size_t n = in.year.size();
+  std::vector<adcs::Vec3> got(n, adcs::Vec3::Constant(-1.0));
+  model.field_ned_nT_batch(n, in.points(), got.data(), kernel);
+  long bad = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const adcs::Vec3 ref =
+        model.field_ned_nT(in.year[i], in.sin_lat[i], in.cos_lat[i], in.sin_lon[i], in.cos_lon[i], in.h[i]);
+    if (!(got[i].x() == ref.x() && got[i].y() == ref.y() && got[i].z() == ref.z())) {
+      if (bad < 3)
+        UNSCOPED_INFO("point " << i << " year " << in.year[i] << " h " << in.h[i] << ": batch ("
+                               << got[i].transpose() << ") != scalar (" << ref.transpose() << ")");
+      ++bad;
+    }
+  }
+  return bad;
+}
+
+}  // namespace
+
+TEST_CASE("igrf: field_ned_nT_batch is bit-identical to field_ned_nT on every kernel", "[igrf]") {
+  // Numbers: field_ned_nT itself, point by point, is the reference. Tolerance none (== on every double): each
+  // lane does the scalar operations in the scalar order without fused multiply-adds, so the bits must agree.
+  const IgrfModel model = IgrfModel::load(igrf13_path);
+  using adcs::units::deg;
+  std::mt19937_64 rng(20240615);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto random_lat = [&] { return std::asin(2.0 * u(rng) - 1.0); };  // uniform over the sphere
+  const auto random_lon = [&] { return (u(rng) * 360.0 - 180.0) * deg; };
+  const auto random_h = [&] {  // mostly low orbits, some up to beyond GEO, a few below the ellipsoid
+    const double v = u(rng);
+    return v < 0.8 ? 200e3 + v / 0.8 * 1800e3 : v < 0.98 ? 2000e3 + (v - 0.8) / 0.18 * 40000e3 : -500.0;
+  };
+
+  // (a) dates along 1995-2030 in order, as a run's samples are (groups of 2 or 4 share an interval but near
+  // the epochs 2000 ... 2025), each point anywhere: 100 000 points; n not a multiple of 4 (a tail).
+  BatchInput along;
+  const int n_along = 100003;
+  for (int i = 0; i < n_along; ++i)
+    along.add(1995.0 + 35.0 * i / (n_along - 1), random_lat(), random_lon(), random_h());
+  // (b) random dates 1995-2030: most groups straddle an epoch (the point-by-point fallback in a group).
+  BatchInput mixed;
+  for (int i = 0; i < 20000; ++i) mixed.add(1995.0 + 35.0 * u(rng), random_lat(), random_lon(), random_h());
+  // (c) the poles exactly (cos lat = 0) and the equator, at dates inside one interval.
+  BatchInput poles;
+  for (int i = 0; i < 64; ++i) {
+    const double lon = random_lon();
+    const double y = 2021.0 + 0.01 * i;
+    const double sl = i % 3 == 0 ? 1.0 : i % 3 == 1 ? -1.0 : 0.0, cl = i % 3 == 2 ? 1.0 : 0.0;
+    poles.year.push_back(y);
+    poles.sin_lat.push_back(sl);
+    poles.cos_lat.push_back(cl);
+    poles.sin_lon.push_back(std::sin(lon));
+    poles.cos_lon.push_back(std::cos(lon));
+    poles.h.push_back(random_h());
+  }
+  // (d) the dates, heights and positions of the 212 official reference vectors (1900-2030, degrees 10 and 13),
+  // each taken as a geodetic point (the geocentric cases' radius as a height), in the file's order.
+  BatchInput official;
+  for (const RefCase& c : read_reference_vectors())
+    official.add(c.date, (90.0 - c.colat) * deg, c.elong * deg, c.alt * 1000.0);
+  REQUIRE(official.year.size() == 212);
+
+  for (const IgrfModel::Kernel k : kernels_here()) {
+    INFO("kernel " << static_cast<int>(k));
+    CHECK(batch_mismatches(model, along, k) == 0);
+    CHECK(batch_mismatches(model, mixed, k) == 0);
+    CHECK(batch_mismatches(model, poles, k) == 0);
+    CHECK(batch_mismatches(model, official, k) == 0);
+  }
+  // The official vectors' geodetic main-field cases, in one batch (the automatic kernel), are within the 0.02 nT
+  // of the first test case (the same reason).
+  std::vector<RefCase> geodetic;
+  BatchInput in;
+  for (const RefCase& c : read_reference_vectors()) {
+    if (c.isv != 0 || c.itype != 1) continue;
+    geodetic.push_back(c);
+    in.add(c.date, (90.0 - c.colat) * deg, c.elong * deg, c.alt * 1000.0);
+  }
+  REQUIRE(geodetic.size() > 100);
+  std::vector<adcs::Vec3> b(geodetic.size());
+  model.field_ned_nT_batch(b.size(), in.points(), b.data());
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const RefCase& c = geodetic[i];
+    INFO("case " << c.date << " " << c.alt << " " << c.colat << " " << c.elong);
+    CHECK(std::abs(b[i].x() - c.x) <= 0.02);
+    CHECK(std::abs(b[i].y() - c.y) <= 0.02);
+    CHECK(std::abs(b[i].z() - c.z) <= 0.02);
   }
 }
 

@@ -61,12 +61,24 @@ class Environment {
   /// The environment at t seconds after the epoch. Throws NumericalError with t and the reason when the orbit
   /// source fails (an SGP4 error: the orbit has decayed, ...).
   EnvironmentSample at(double t) const;
+  /// The environment at t[0], ..., t[n-1]: out[i] = at(t[i]) bit for bit, with the field evaluated several
+  /// samples at a time (IgrfModel::field_ned_nT_batch): the orbit and the geodetic points of all the samples
+  /// first, then the field, then the rest. Throws as at() does, for the first t that fails.
+  void at_many(const double* t, std::size_t n, EnvironmentSample* out) const;
   const EnvironmentSettings& settings() const { return s_; }
   /// SGP4: seconds from the TLE's epoch to the run's (tsince = tle_offset() + t); 0 for two-body.
   double tle_offset() const;
 
  private:
   struct Sources;
+  /// The IGRF inputs at one sample: decimal year, geodetic latitude's and longitude's sin and cos, height (m).
+  struct FieldPoint {
+    double year_dec, sin_lat, cos_lat, sin_lon, cos_lon, h;
+  };
+  /// at()'s first part: the orbit, D_e_i, and the geodetic point the field needs.
+  void orbit_and_point(double t, EnvironmentSample& env, FieldPoint& fp) const;
+  /// at()'s last part, given the field b_n_nT (nT, NED) at fp: b_i, the Sun, the shadow, the density.
+  void complete(double t, const FieldPoint& fp, const Vec3& b_n_nT, EnvironmentSample& env) const;
   EnvironmentSettings s_;
   const IgrfModel& igrf_;
   JulianDate jd0_;

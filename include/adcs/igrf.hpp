@@ -100,6 +100,29 @@ class IgrfModel {
   Vec3 field_ned_nT(double year_dec, double sin_lat, double cos_lat, double sin_lon, double cos_lon,
                     double h_m) const;
 
+  /// The batched form of the hot path: b_n_nT[i] = field_ned_nT(year_dec[i], sin_lat[i], cos_lat[i],
+  /// sin_lon[i], cos_lon[i], h_m[i]) for i < count, bit for bit (each SIMD lane does the scalar code's operations
+  /// in its order, with no fused multiply-add), several points at a time. Inputs NOT checked, as field_ned_nT.
+  struct Points {          // count points, structure of arrays (any alignment)
+    const double* year_dec;  // decimal year
+    const double* sin_lat;   // of the geodetic latitude
+    const double* cos_lat;
+    const double* sin_lon;   // of the longitude
+    const double* cos_lon;
+    const double* h_m;       // m, height above WGS84
+  };
+  /// Which implementation field_ned_nT_batch uses. automatic: the widest the CPU runs (checked at run time:
+  /// avx2 where the CPU has it, else portable); the others force one (tests compare them, bench times them).
+  ///   scalar: field_ned_nT point by point; portable: 2 points at a time (SSE2 on x86-64, the compiler's vector
+  ///   extension elsewhere; scalar without GCC/Clang); avx2: 4 points at a time (x86-64 with AVX2 only).
+  enum class Kernel { automatic, scalar, portable, avx2 };
+  /// True when `kernel` runs on this CPU (automatic, scalar and portable always do).
+  static bool kernel_available(Kernel kernel);
+  /// The kernel `automatic` stands for on this CPU.
+  static Kernel kernel_chosen();
+  /// Throws ConfigError when a forced `kernel` does not run on this CPU.
+  void field_ned_nT_batch(std::size_t count, const Points& p, Vec3* b_n_nT, Kernel kernel = Kernel::automatic) const;
+
  private:
   /// One (n, m) slot of an interval: the coefficients at its start epoch and their rate over it (each pair
   /// 16-byte aligned: the synthesis loads (g, h) and (dg, dh) as 2-vectors).
@@ -121,6 +144,19 @@ class IgrfModel {
   template <bool Sv>
   IgrfField eval_geodetic(std::size_t iv, double dt, double alt_km, double sin_th, double cos_th, double cos_lon,
                           double sin_lon) const;
+
+  /// W points at a time (W = 2 or 4: lanes of the compiler's vector extension), all in interval `iv`: dt, alt_km
+  /// and the geodetic colatitude's (sin, cos) and the longitude's (cos, sin) per lane; lane l does exactly the
+  /// operations of eval_geodetic<false> on its point. Defined in igrf.cpp only (inlined into each kernel).
+  template <int W>
+  void lanes_geodetic(std::size_t iv, const double* dt, const double* alt_km, const double* st, const double* ct,
+                      const double* cl, const double* sl, Vec3* out) const;
+  /// One of the kernels of field_ned_nT_batch: groups of W points of one interval go to lanes_geodetic<W>, the
+  /// rest (a group across an epoch, the tail) point by point.
+  template <int W>
+  void batch_kernel(std::size_t count, const Points& p, Vec3* b_n_nT) const;
+  void batch_portable(std::size_t count, const Points& p, Vec3* b_n_nT) const;
+  void batch_avx2(std::size_t count, const Points& p, Vec3* b_n_nT) const;
 
   IgrfModel() = default;
 

@@ -133,6 +133,7 @@ int main() {
     Kernel kernel;
   };
   const KernelRow kernel_rows[] = {{"field_ned_nT_batch, automatic", Kernel::automatic},
+                                   {"field_ned_nT_batch, avx512 (8 lanes)", Kernel::avx512},
                                    {"field_ned_nT_batch, avx2 (4 lanes)", Kernel::avx2},
                                    {"field_ned_nT_batch, portable (2 lanes)", Kernel::portable},
                                    {"field_ned_nT_batch, scalar", Kernel::scalar}};
@@ -142,7 +143,8 @@ int main() {
     const std::size_t nb = (n / n_points + 1) * n_points;  // whole blocks
     t_batch.emplace_back(kr.name, time_median(repeats, nb, batched(kr.kernel)));
   }
-  const char* chosen = adcs::IgrfModel::kernel_chosen() == Kernel::avx2 ? "avx2" : "portable";
+  const Kernel kc = adcs::IgrfModel::kernel_chosen();
+  const char* chosen = kc == Kernel::avx512 ? "avx512" : kc == Kernel::avx2 ? "avx2" : "portable";
 
   std::printf("IGRF-13 synthesis, %zu evaluations x %d repeats (median), %zu geodetic points, h 300-800 km\n", n,
               repeats, n_points);

@@ -411,8 +411,9 @@ Vec3 IgrfModel::field_ned_nT(double year_dec, double sin_lat, double cos_lat, do
 // scalar code above does for it (the scalar code's (g, h) pairs become separate g and h accumulators, added at
 // the end as the pair's .sum() does). IEEE arithmetic is lane-wise and correctly rounded, so the results are the
 // scalar ones bit for bit, provided that no multiply-add is fused: this file is compiled with -ffp-contract=off
-// (CMakeLists.txt) and the AVX2 kernel's target does not include FMA. The lanes are GCC/Clang vector extensions,
-// which compile to SSE2 in the portable kernel and to AVX in the one with target("avx2"), from one source.
+// (CMakeLists.txt; the AVX2 kernel's target does not even include FMA). The lanes are GCC/Clang vector
+// extensions, which compile to SSE2 in the portable kernel, to AVX2 in the one with target("avx2") and to
+// AVX-512 in the one with target("avx512f"), from one source; the kernel is chosen at run time (kernel_chosen).
 
 #if defined(__GNUC__)
 #define SUNSIM_IGRF_LANES 1
@@ -427,6 +428,10 @@ struct LanesOf<2> {
 template <>
 struct LanesOf<4> {
   typedef double type __attribute__((vector_size(32)));
+};
+template <>
+struct LanesOf<8> {
+  typedef double type __attribute__((vector_size(64)));
 };
 }  // namespace
 #else
@@ -567,23 +572,32 @@ __attribute__((target("avx2"))) void IgrfModel::batch_avx2(std::size_t count, co
                                                            Vec3* b_n_nT) const {
   batch_kernel<4>(count, p, b_n_nT);
 }
+// AVX-512F, 8 lanes. Its instruction set holds FMA, which -ffp-contract=off keeps from being used here.
+__attribute__((target("avx512f"))) void IgrfModel::batch_avx512(std::size_t count, const Points& p,
+                                                                Vec3* b_n_nT) const {
+  batch_kernel<8>(count, p, b_n_nT);
+}
 #else
 #define SUNSIM_IGRF_AVX2 0
 void IgrfModel::batch_avx2(std::size_t count, const Points& p, Vec3* b_n_nT) const {
   batch_portable(count, p, b_n_nT);  // never chosen: kernel_available(avx2) is false here
 }
+void IgrfModel::batch_avx512(std::size_t count, const Points& p, Vec3* b_n_nT) const {
+  batch_portable(count, p, b_n_nT);  // never chosen: kernel_available(avx512) is false here
+}
 #endif
 
 bool IgrfModel::kernel_available(Kernel kernel) {
-  if (kernel != Kernel::avx2) return true;
+  if (kernel != Kernel::avx2 && kernel != Kernel::avx512) return true;
 #if SUNSIM_IGRF_AVX2
-  return __builtin_cpu_supports("avx2");
+  return kernel == Kernel::avx2 ? __builtin_cpu_supports("avx2") : __builtin_cpu_supports("avx512f");
 #else
   return false;
 #endif
 }
 
 IgrfModel::Kernel IgrfModel::kernel_chosen() {
+  if (kernel_available(Kernel::avx512)) return Kernel::avx512;
   return kernel_available(Kernel::avx2) ? Kernel::avx2 : Kernel::portable;
 }
 
@@ -598,6 +612,12 @@ void IgrfModel::field_ned_nT_batch(std::size_t count, const Points& p, Vec3* b_n
       if (!kernel_available(Kernel::avx2))
         throw ConfigError("igrf: kernel avx2 forced on a CPU without AVX2; allowed here: scalar, portable");
       batch_avx2(count, p, b_n_nT);
+      return;
+    case Kernel::avx512:
+      if (!kernel_available(Kernel::avx512))
+        throw ConfigError("igrf: kernel avx512 forced on a CPU without AVX-512F; allowed here: scalar, portable" +
+                          std::string(kernel_available(Kernel::avx2) ? ", avx2" : ""));
+      batch_avx512(count, p, b_n_nT);
       return;
     default:
       batch_portable(count, p, b_n_nT);

@@ -1,7 +1,8 @@
 // test_environment.cpp — the environment stage (environment.hpp): its sources and the stream computed ahead.
 // Tag: [environment] (and [cli] for the decayed orbit).
 //
-// 1. The stream gives Environment::at(k dt) bit for bit, across its blocks (k = 4095, 4096, 4097, ...).
+// 1. The stream gives Environment::at(k dt) bit for bit at every sample of three blocks (its blocks are
+//    computed by at_many, the field in SIMD batches), also across an IGRF epoch.
 // 2. sun.model fixed_at_epoch: s_i is the Almanac vector at the epoch for every t (the assignment).
 // 3. sun.model almanac: the Almanac formula at t seen from the satellite: the angle to the Earth-centred vector
 //    is the parallax, at most |r| / d_sun = 4.8e-5 rad (closed form), and not zero.
@@ -19,6 +20,9 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "adcs/config.hpp"
 #include "sim_util.hpp"
@@ -43,14 +47,23 @@ bool same_bits(const EnvironmentSample& a, const EnvironmentSample& b) {
 }  // namespace
 
 TEST_CASE("the stream is Environment::at bit for bit across its blocks", "[environment]") {
-  for (const char* name : {"case4000", "case4000_env"}) {
-    const Scenario sc = scenario(name, {"duration_s=1000"});
+  // The stream computes its blocks with at_many (the field in SIMD batches), at() one sample with the scalar
+  // field: every sample of three blocks, for both assignment runs and for a run across the IGRF epoch 2025.0
+  // (its block holds groups of samples on both sides of the epoch).
+  const std::vector<std::pair<const char*, std::vector<std::string>>> runs = {
+      {"case4000", {"duration_s=1000"}},
+      {"case4000_env", {"duration_s=1000"}},
+      {"case4000", {"duration_s=1000", "epoch_utc=\"2024-12-31T23:58:00Z\""}}};
+  for (const auto& [name, overrides] : runs) {
+    const Scenario sc = scenario(name, overrides);
     const Environment env(environment_settings(sc), igrf());
     EnvironmentStream stream(env, sc.control_dt, 10000);
-    for (long k : {0L, 1L, 4095L, 4096L, 4097L, 8191L, 8192L, 9999L, 10000L}) {
-      INFO(name << " k = " << k);
-      CHECK(same_bits(stream.at(k), env.at(static_cast<double>(k) * sc.control_dt)));
-    }
+    long bad = 0;
+    for (long k = 0; k <= 10000; ++k)
+      if (!same_bits(stream.at(k), env.at(static_cast<double>(k) * sc.control_dt))) {
+        if (bad++ < 3) UNSCOPED_INFO(name << " (" << overrides.back() << ") differs at k = " << k);
+      }
+    CHECK(bad == 0);
   }
 }
 

@@ -10,7 +10,7 @@
 // 6. field_ned_nT (the simulation's hot path) equals synth(itype 1).
 // 7. The real binary: stdin -> stdout, errors name the stdin line and give the documented exit codes.
 // 8. field_ned_nT_batch (the batched, SIMD form) equals field_ned_nT bit for bit on every kernel this CPU runs
-//    (scalar, portable, avx2, automatic): 100 000 random points along dates 1995-2030, 20 000 with random dates
+//    (scalar, portable, avx2, avx512, automatic): 100 000 random points along dates 1995-2030, 20 000 with random dates
 //    (groups across epochs), the poles exactly, and the inputs of the 212 official reference vectors.
 #include <sys/wait.h>
 
@@ -350,7 +350,7 @@ struct BatchInput {
   }
 };
 
-/// The kernels this CPU runs (avx2 only where it has AVX2: then said once).
+/// The kernels this CPU runs (avx2 and avx512 only where it has them: else said).
 std::vector<IgrfModel::Kernel> kernels_here() {
   using K = IgrfModel::Kernel;
   std::vector<K> ks = {K::automatic, K::scalar, K::portable};
@@ -358,6 +358,10 @@ std::vector<IgrfModel::Kernel> kernels_here() {
     ks.push_back(K::avx2);
   else
     WARN("this CPU has no AVX2: the avx2 kernel is not tested here");
+  if (IgrfModel::kernel_available(K::avx512))
+    ks.push_back(K::avx512);
+  else
+    WARN("this CPU has no AVX-512F: the avx512 kernel is not tested here");
   return ks;
 }
 
@@ -397,12 +401,12 @@ TEST_CASE("igrf: field_ned_nT_batch is bit-identical to field_ned_nT on every ke
   };
 
   // (a) dates along 1995-2030 in order, as a run's samples are (groups of 2 or 4 share an interval but near
-  // the epochs 2000 ... 2025), each point anywhere: 100 000 points; n not a multiple of 4 (a tail).
+  // the epochs 2000 ... 2025), each point anywhere: 100 000 points; n not a multiple of 2, 4, 8 (a tail).
   BatchInput along;
   const int n_along = 100003;
   for (int i = 0; i < n_along; ++i)
     along.add(1995.0 + 35.0 * i / (n_along - 1), random_lat(), random_lon(), random_h());
-  // (b) random dates 1995-2030: most groups straddle an epoch (the point-by-point fallback in a group).
+  // (b) random dates 1995-2030: most groups straddle an epoch (the point-by-point fallback of a group).
   BatchInput mixed;
   for (int i = 0; i < 20000; ++i) mixed.add(1995.0 + 35.0 * u(rng), random_lat(), random_lon(), random_h());
   // (c) the poles exactly (cos lat = 0) and the equator, at dates inside one interval.

@@ -112,10 +112,11 @@ class IgrfModel {
     const double* h_m;       // m, height above WGS84
   };
   /// Which implementation field_ned_nT_batch uses. automatic: the widest the CPU runs (checked at run time:
-  /// avx2 where the CPU has it, else portable); the others force one (tests compare them, bench times them).
+  /// avx512, else avx2, else portable); the others force one (tests compare them, bench times them).
   ///   scalar: field_ned_nT point by point; portable: 2 points at a time (SSE2 on x86-64, the compiler's vector
   ///   extension elsewhere; scalar without GCC/Clang); avx2: 4 points at a time (x86-64 with AVX2 only).
-  enum class Kernel { automatic, scalar, portable, avx2 };
+  ///   avx512: 8 points at a time (x86-64 with AVX-512F only).
+  enum class Kernel { automatic, scalar, portable, avx2, avx512 };
   /// True when `kernel` runs on this CPU (automatic, scalar and portable always do).
   static bool kernel_available(Kernel kernel);
   /// The kernel `automatic` stands for on this CPU.
@@ -145,7 +146,7 @@ class IgrfModel {
   IgrfField eval_geodetic(std::size_t iv, double dt, double alt_km, double sin_th, double cos_th, double cos_lon,
                           double sin_lon) const;
 
-  /// W points at a time (W = 2 or 4: lanes of the compiler's vector extension), all in interval `iv`: dt, alt_km
+  /// W points at a time (W = 2, 4 or 8: lanes of the compiler's vector extension), all in interval `iv`: dt, alt_km
   /// and the geodetic colatitude's (sin, cos) and the longitude's (cos, sin) per lane; lane l does exactly the
   /// operations of eval_geodetic<false> on its point. Defined in igrf.cpp only (inlined into each kernel).
   template <int W>
@@ -157,6 +158,7 @@ class IgrfModel {
   void batch_kernel(std::size_t count, const Points& p, Vec3* b_n_nT) const;
   void batch_portable(std::size_t count, const Points& p, Vec3* b_n_nT) const;
   void batch_avx2(std::size_t count, const Points& p, Vec3* b_n_nT) const;
+  void batch_avx512(std::size_t count, const Points& p, Vec3* b_n_nT) const;
 
   IgrfModel() = default;
 

@@ -429,6 +429,7 @@ TEST_CASE("igrf: field_ned_nT_batch is bit-identical to field_ned_nT on every ke
     official.add(c.date, (90.0 - c.colat) * deg, c.elong * deg, c.alt * 1000.0);
   REQUIRE(official.year.size() == 212);
 
+  CHECK(IgrfModel::kernel_available(IgrfModel::kernel_chosen()));
   for (const IgrfModel::Kernel k : kernels_here()) {
     INFO("kernel " << static_cast<int>(k));
     CHECK(batch_mismatches(model, along, k) == 0);

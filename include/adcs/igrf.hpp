@@ -33,6 +33,8 @@
 //   * Constants in double precision: WGS84 a = 6378.137 km, b = a (1 - f), f = 1/298.257223563 [5]; reference
 //     radius 6371.2 km [1]. [2] keeps them (and deg -> rad) as single-precision literals, so a double port
 //     differs from it by up to ~0.01 nT.
+//   * field_ned_nT_batch: the hot path for many points at once, SIMD across points (one point per lane), the
+//     kernel chosen at run time from the CPU (AVX-512F, AVX2, portable); bit-identical to field_ned_nT.
 // Invariants: a loaded model holds at least one epoch, strictly increasing epochs, a complete set of (n, m) for
 //   1 <= n <= max_degree() <= degree_capacity, and an SV column that starts at the last epoch.
 #pragma once

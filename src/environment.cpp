@@ -166,10 +166,16 @@ void Environment::complete(double t, const FieldPoint& fp, const Vec3& b_n_nT, E
   if (s_.density) env.density = exponential_density(fp.h);
 }
 
+long EnvironmentStream::block_start(long b) {
+  long start = 0, size = first_block;
+  for (; b > 0 && size < block; --b, size *= 2) start += size;  // the growing blocks
+  return start + b * block;
+}
+
 EnvironmentStream::EnvironmentStream(const Environment& env, double dt, long n, bool ahead)
     : env_(env), dt_(dt), n_(n), ahead_(ahead) {
   cur_ = compute(0);
-  if (ahead_ && n_ >= block) next_ = std::async(std::launch::async, &EnvironmentStream::compute, this, 1);
+  if (ahead_ && n_ >= block_start(1)) next_ = std::async(std::launch::async, &EnvironmentStream::compute, this, 1);
 }
 
 EnvironmentStream::~EnvironmentStream() {
@@ -177,22 +183,23 @@ EnvironmentStream::~EnvironmentStream() {
 }
 
 const EnvironmentSample& EnvironmentStream::at(long k) {
-  const long b = k / block;
-  while (b > cur_block_) {
+  while (k >= cur_end_) {
+    ++cur_block_;
+    cur_start_ = cur_end_;
+    cur_end_ = block_start(cur_block_ + 1);
     if (!ahead_) {
-      cur_ = compute(++cur_block_);
+      cur_ = compute(cur_block_);
       continue;
     }
     cur_ = next_.get();  // rethrows what the worker threw
-    ++cur_block_;
-    if ((cur_block_ + 1) * block <= n_)
+    if (block_start(cur_block_ + 1) <= n_)
       next_ = std::async(std::launch::async, &EnvironmentStream::compute, this, cur_block_ + 1);
   }
-  return cur_[static_cast<std::size_t>(k - b * block)];
+  return cur_[static_cast<std::size_t>(k - cur_start_)];
 }
 
 std::vector<EnvironmentSample> EnvironmentStream::compute(long b) const {
-  const long k0 = b * block, k1 = std::min(n_ + 1, k0 + block);
+  const long k0 = block_start(b), k1 = std::min(n_ + 1, block_start(b + 1));
   const std::size_t n = static_cast<std::size_t>(std::max(0L, k1 - k0));
   std::vector<double> t(n);
   for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<double>(k0 + static_cast<long>(i)) * dt_;

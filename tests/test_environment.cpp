@@ -48,7 +48,7 @@ bool same_bits(const EnvironmentSample& a, const EnvironmentSample& b) {
 
 TEST_CASE("the stream is Environment::at bit for bit across its blocks", "[environment]") {
   // The stream computes its blocks with at_many (the field in SIMD batches), at() one sample with the scalar
-  // field: every sample of three blocks, for both assignment runs and for a run across the IGRF epoch 2025.0
+  // field: every sample of six blocks, for both assignment runs and for a run across the IGRF epoch 2025.0
   // (its block holds groups of samples on both sides of the epoch).
   const std::vector<std::pair<const char*, std::vector<std::string>>> runs = {
       {"case4000", {"duration_s=1000"}},
@@ -65,6 +65,12 @@ TEST_CASE("the stream is Environment::at bit for bit across its blocks", "[envir
       }
     CHECK(bad == 0);
   }
+  // the blocks grow from 256 samples (a short start-up), doubling up to 4096: 10 000 samples span blocks 0..5
+  CHECK(EnvironmentStream::block_start(0) == 0);
+  CHECK(EnvironmentStream::block_start(1) == 256);
+  CHECK(EnvironmentStream::block_start(4) == 256 + 512 + 1024 + 2048);
+  CHECK(EnvironmentStream::block_start(5) == 3840 + 4096);
+  CHECK(EnvironmentStream::block_start(7) == 3840 + 3 * 4096);
 }
 
 TEST_CASE("the Sun sources: fixed, Almanac from the satellite, ERFA tabulated", "[environment]") {

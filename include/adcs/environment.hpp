@@ -87,9 +87,14 @@ class Environment {
 
 /// The environment at every control sample k = 0..n (t = k dt), computed ahead, a block at a time, on a
 /// second thread (or inline when `ahead` is false); the values are those of Environment::at(), bit for bit.
+/// Blocks grow from first_block samples, doubling up to block: the run starts after a short first block (its
+/// start-up) and the thread stays ahead of the loop from there on.
 class EnvironmentStream {
  public:
   static constexpr long block = 4096;
+  static constexpr long first_block = 256;
+  /// The first sample of block b: 0, 256, 768, 1792, 3840, then 4096 apart.
+  static long block_start(long b);
   EnvironmentStream(const Environment& env, double dt, long n, bool ahead = true);
   ~EnvironmentStream();
   /// Sample k; k must not decrease between calls. The reference stays valid until the next call.
@@ -102,6 +107,7 @@ class EnvironmentStream {
   long n_;
   bool ahead_;
   long cur_block_ = 0;
+  long cur_start_ = 0, cur_end_ = first_block;  // the samples [cur_start_, cur_end_) of cur_
   std::vector<EnvironmentSample> cur_;
   std::future<std::vector<EnvironmentSample>> next_;
 };

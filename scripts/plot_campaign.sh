@@ -7,6 +7,8 @@
 #     t_acq_hist.png        histogram of t_acq_1deg_s (cases that acquired), LIMIT_S (default 3600) marked
 #     t_acq_cdf.png         its empirical CDF (the cases that never acquired count as beyond the axis)
 #     t_acq_vs_momentum.png t_acq_1deg_s against the initial body momentum |H0| (initial_momentum_Nms)
+#     t_acq_vs_sun_angle.png t_acq_1deg_s against the angle between +X and the Sun at t = 0
+#                           (initial_sun_angle_deg; not drawn, with a note, for a table without the column)
 #     envelope_point_err.png, envelope_wheel.png   P5-P95 band, median and worst case per time bin, log scale
 #     heat_<BY>_<v>.png     with HEAT_X HEAT_Y: mean t_acq_1deg_s over the grid (one map per value of HEAT_BY)
 set -euo pipefail
@@ -18,9 +20,12 @@ fig="$out/figures/$name"; mkdir -p "$fig"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 # columns by name (the cases table quotes no numeric field; the message column is last)
 col() { awk -F, -v n="$1" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == n) { print i; exit } }' "$cases"; }
-ct=$(col t_acq_1deg_s); cm=$(col initial_momentum_Nms); cs=$(col status)
+ct=$(col t_acq_1deg_s); cm=$(col initial_momentum_Nms); ca=$(col initial_sun_angle_deg); cs=$(col status)
 [ -n "$ct" ] || { echo "plot_campaign.sh: error: no t_acq_1deg_s column in $cases" >&2; exit 1; }
-awk -F, -v t="$ct" -v m="$cm" -v s="$cs" 'NR > 1 && $s == "ok" && $t >= 0 { print $t, $m }' "$cases" | sort -g >"$tmp/acq"
+[ -n "$cm" ] || { echo "plot_campaign.sh: error: no initial_momentum_Nms column in $cases" >&2; exit 1; }
+# columns 1 2 3: t_acq_1deg_s, |H0|, the initial Sun angle (NaN when the table has none: an older sunsim's)
+awk -F, -v t="$ct" -v m="$cm" -v a="${ca:-0}" -v s="$cs" \
+  'NR > 1 && $s == "ok" && $t >= 0 { print $t, $m, (a ? $a : "NaN") }' "$cases" | sort -g >"$tmp/acq"
 n_all=$(awk -F, -v s="$cs" 'NR > 1 { n++ } END { print n + 0 }' "$cases")
 awk -v n="$n_all" '{ print $1, NR / n }' "$tmp/acq" >"$tmp/cdf"
 gnuplot <<GP
@@ -42,6 +47,13 @@ set output "$fig/t_acq_vs_momentum.png"
 set title "$name: acquisition time against the initial body momentum"
 set xlabel "|H0| = |J w0 + J_rw Omega0| [N m s]" noenhanced; set ylabel "t_acq_1deg [s]" noenhanced
 plot "$tmp/acq" using 2:1 with points pt 7 ps 0.5 title "cases"
+if ("$ca" ne "") {
+  set output "$fig/t_acq_vs_sun_angle.png"
+  set title "$name: acquisition time against the initial angle between +X and the Sun"
+  set xlabel "angle(+X, Sun) at t = 0 [deg]"; set xrange [0:180]; set xtics 30
+  plot "$tmp/acq" using 3:1 with points pt 7 ps 0.5 title "cases"
+  unset xrange; set xtics autofreq
+}
 set datafile separator ","
 set key autotitle columnhead
 set logscale y; set format y "10^{%L}"
@@ -57,6 +69,7 @@ plot "$env" using (column("t_start_s") / 3600):"wheel_rpm_norm_p5":"wheel_rpm_no
      "" using (column("t_start_s") / 3600):"wheel_rpm_norm_p50" with lines lw 2 lc rgb "blue" title "median", \
      "" using (column("t_start_s") / 3600):"wheel_rpm_norm_max" with lines lw 1 lc rgb "red" title "worst case"
 GP
+[ -n "$ca" ] || echo "plot_campaign.sh: note: no initial_sun_angle_deg column in $cases (an older sunsim's): t_acq_vs_sun_angle.png not drawn" >&2
 if [ -n "$hx" ] && [ -n "$hy" ]; then
   cx=$(col "$hx"); cy=$(col "$hy"); cb=""; [ -n "$hby" ] && cb=$(col "$hby")
   [ -n "$cx" ] && [ -n "$cy" ] || { echo "plot_campaign.sh: error: no column $hx or $hy" >&2; exit 1; }

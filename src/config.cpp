@@ -13,6 +13,8 @@
 #include <set>
 #include <sstream>
 
+#include "adcs/attitude.hpp"
+#include "adcs/controller.hpp"
 #include "adcs/error.hpp"
 #include "adcs/geodesy.hpp"
 #include "adcs/igrf.hpp"
@@ -358,6 +360,11 @@ json summary_json(const Summary& s, const Scenario& sc) {
   j["dipole_limit_Am2"] = sc.mtq.m_max;
   j["h_rw_norm_end_Nms"] = s.h_rw_norm_end;
   j["initial_momentum_Nms"] = (sc.J_b * sc.w0_b_bi + sc.wheels.J_rw * sc.Omega0_rw).norm();  // |H| at t = 0
+  // the angle between +X and the Sun at t = 0: the initial attitude's D_b_i (through its quaternion, as the run
+  // starts) applied to the Sun at the epoch (0 for a summary without a Sun vector)
+  const Vec3 s0_i(s.sun_i[0], s.sun_i[1], s.sun_i[2]);
+  const Vec3 s0_b = dcm_from_quat(quat_from_euler_zyx(sc.attitude0)) * s0_i;
+  j["initial_sun_angle_deg"] = units::rad_to_deg(pointing_error(s0_i.norm() > 0 ? s0_b.normalized() : Vec3::UnitX()));
   j["wheel_capacity_Nms"] = sc.wheels.J_rw * sc.wheels.Omega_max;  // what one wheel holds at its limit
   j["max_quat_norm_error"] = s.max_quat_norm_error;
   j["s_i"] = {s.sun_i[0], s.sun_i[1], s.sun_i[2]};

@@ -1,7 +1,9 @@
 // cmd_campaign.cpp — `sunsim campaign --config FILE`: a Monte Carlo campaign or parameter sweep on all cores, a
 // shard of it (--shard K/N), the merge of the shards (--merge), one case's config (--case K --print-config), or an
-// sbatch script running it on a Slurm cluster (--emit-slurm). The cases and their outputs are the library's
-// (campaign.hpp, campaign_run.hpp); here: arguments, progress, signals, files.
+// sbatch script running it on a Slurm cluster (--emit-slurm). `sunsim campaign merge DIR --config FILE` is
+// `--merge --output-dir DIR` (a journal holds the campaign's fingerprint, not its text: --config is needed).
+// The cases and their outputs are the library's (campaign.hpp, campaign_run.hpp); here: arguments, progress,
+// signals, files.
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -41,6 +43,8 @@ struct CampaignOpts {
   bool print_config = false, merge = false, emit_slurm = false, environment_thread = false;
   int shards = 4, cpus_per_task = 2;
   std::string sunsim_path;
+  CLI::App* merge_sub = nullptr;  // `sunsim campaign merge DIR`: --merge with DIR as the output folder
+  std::string merge_dir;
 };
 
 /// mkdir of the last folder only (as `sunsim run`).
@@ -162,9 +166,24 @@ void emit_slurm(const adcs::Campaign& c, const CampaignOpts& o, const std::strin
       << cpus << " --output-dir \"$out\" -q\n";
 }
 
-void execute(const CampaignOpts& o, Context& ctx) {
+void execute(CampaignOpts o, Context& ctx) {
+  const bool merge_form = o.merge_sub && o.merge_sub->parsed();
+  if (o.config.empty())  // a usage error (exit 2), as CLI11's own required options
+    throw CLI::RequiredError(merge_form ? "--config FILE (the campaign whose shards DIR holds: a journal keeps its "
+                                          "fingerprint, not its text)"
+                                        : "--config FILE (the campaign file)");
+  if (merge_form) {
+    if (o.output_dir_opt && o.output_dir_opt->count() && o.output_dir != o.merge_dir)
+      throw adcs::ConfigError("campaign merge " + o.merge_dir + ": --output-dir \"" + o.output_dir +
+                              "\" is another folder; the merge writes where the journals are (give DIR only)");
+    if (o.shard.size() || o.print_config || o.case_index >= 0 || o.emit_slurm)
+      throw adcs::ConfigError("campaign merge: --shard, --case, --print-config and --emit-slurm are not allowed with "
+                              "merge");
+    o.merge = true;
+  }
   const adcs::Campaign c = adcs::load_campaign(o.config, ctx.data_dir);
-  const std::string dir = o.output_dir_opt && o.output_dir_opt->count() ? o.output_dir : c.output_dir;
+  const std::string dir =
+      merge_form ? o.merge_dir : o.output_dir_opt && o.output_dir_opt->count() ? o.output_dir : c.output_dir;
   if (o.print_config || o.case_index >= 0) {
     if (o.case_index < 0) {
       std::cout << c.base.resolved_json;
@@ -178,6 +197,8 @@ void execute(const CampaignOpts& o, Context& ctx) {
     emit_slurm(c, o, dir, ctx);
     return;
   }
+  if (o.merge && !std::filesystem::is_directory(dir))  // nothing to merge: no folder made
+    throw adcs::DataError("--merge: the folder \"" + dir + "\" of the shards' journals does not exist");
   ensure_dir(dir);
   adcs::Envelope env(c.base.scenario.duration, c.outputs.envelope_bins);
   std::vector<adcs::CaseResult> results;
@@ -294,8 +315,8 @@ void add_campaign_command(CLI::App& app, Context& ctx) {
   auto o = std::make_shared<CampaignOpts>();
   CLI::App* sub = app.add_subcommand(
       "campaign", "Run a Monte Carlo campaign or parameter sweep (a JSON campaign file), a shard of it, or its merge");
-  sub->add_option("-c,--config", o->config, "Campaign file (JSON); see configs/campaign_*.json and the README")
-      ->required()
+  sub->add_option("-c,--config", o->config,
+                  "Campaign file (JSON), required; see configs/campaign_*.json and the README")
       ->check(CLI::ExistingFile);
   sub->add_option("-j,--jobs", o->jobs, "Cases run at once (default: every core); each case runs on one thread")
       ->check(CLI::Range(1, 4096));
@@ -312,6 +333,16 @@ void add_campaign_command(CLI::App& app, Context& ctx) {
   sub->add_flag("--environment-thread", o->environment_thread,
                 "Each case computes its environment ahead on a second thread, as `sunsim run` does (default: one "
                 "thread per case, measured faster with every core busy)");
+  o->merge_sub = sub->add_subcommand(
+      "merge", "Combine the shards' journals in DIR into the campaign's outputs there (as --merge -o DIR); needs "
+               "the campaign's --config FILE (a journal records its fingerprint, not the campaign)");
+  o->merge_sub->add_option("DIR", o->merge_dir, "The folder holding NAME.shard-K-of-N.journal, K = 1..N")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  o->merge_sub->fallthrough();  // `sunsim campaign merge DIR --config FILE`: --config is the campaign's option
+  o->merge_sub->footer("Usage: sunsim campaign merge DIR --config FILE   (the same as: sunsim campaign --config "
+                       "FILE --merge --output-dir DIR)");
+  sub->require_subcommand(0, 1);
   sub->callback([o, &ctx] { execute(*o, ctx); });
 }
 

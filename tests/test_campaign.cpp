@@ -12,7 +12,9 @@
 // 5. A case's values do not depend on which cases were drawn before; the environment computed inline equals the
 //    one computed ahead, bit for bit.
 // 6. CLI: case K alone (--case K --print-config, then `sunsim run`) gives exactly its row; --jobs 1 = --jobs 2;
-//    shards + --merge = the unsharded outputs, byte for byte; a killed run (a journal cut mid-line) and a
+//    shards + --merge (and `campaign merge DIR`) = the unsharded outputs, byte for byte; outputs.case_csv keeps
+//    the CSV `sunsim run` writes for the case's config (every row, or decimated); initial_sun_angle_deg is the
+//    run's pointing error at t = 0; a killed run (a journal cut mid-line) and a
 //    SIGTERM-ed run resume to the same outputs; failed cases are recorded, not fatal; bad campaign files exit 3
 //    naming the key path, before anything runs or is written; --emit-slurm's script.
 #include <catch2/catch.hpp>
@@ -363,6 +365,23 @@ TEST_CASE("campaign CLI: case K alone gives its row, and --jobs does not matter"
     ++compared;
   }
   CHECK(compared > 40);
+  // initial_sun_angle_deg is the run's true pointing error at t = 0 (the CSV's first row, point_err_deg)
+  const auto angle_col = std::find(names.begin(), names.end(), "initial_sun_angle_deg") - names.begin();
+  REQUIRE(static_cast<std::size_t>(angle_col) < names.size());
+  std::istringstream run_csv(slurp(d + "/run6/small_000006.csv"));
+  std::string run_head, run_row0;
+  while (std::getline(run_csv, run_head) && run_head.rfind("#", 0) == 0) {
+  }
+  std::getline(run_csv, run_row0);
+  const auto rh = fields(run_head), r0 = fields(run_row0);
+  const auto pe = std::find(rh.begin(), rh.end(), "point_err_deg") - rh.begin();
+  REQUIRE(static_cast<std::size_t>(pe) < rh.size());
+  REQUIRE(r0.size() == rh.size());
+  CHECK(std::stod(r0.at(0)) == 0);
+  // the summary uses the Euler angles' quaternion before the run renormalises it, and the CSV prints a rounded
+  // value: 1e-9 deg is far below both the angles' spread (0-180 deg) and any physical meaning
+  CHECK(std::stod(values[static_cast<std::size_t>(angle_col)]) ==
+        Approx(std::stod(r0[static_cast<std::size_t>(pe)])).margin(1e-9));
   // the dispersed values are in the case's config
   const json c6 = json::parse(pc.out);
   const auto yaw = std::find(names.begin(), names.end(), "attitude.yaw_deg") - names.begin();
@@ -386,6 +405,25 @@ TEST_CASE("campaign CLI: shards merged = the unsharded run, byte for byte", "[ca
   REQUIRE(m.status == 0);
   for (const char* f : {"/small.cases.csv", "/small.campaign.json", "/small.envelope.csv"})
     CHECK(slurp(d + "/all" + f) == slurp(d + "/sh" + f));
+  // the subcommand form, `sunsim campaign merge DIR --config FILE`, on a copy of the journals: the same bytes
+  REQUIRE(::mkdir((d + "/sub").c_str(), 0755) == 0);
+  for (int k = 1; k <= 3; ++k) {
+    const std::string j = "/small.shard-" + std::to_string(k) + "-of-3.journal";
+    std::ofstream(d + "/sub" + j, std::ios::binary) << slurp(d + "/sh" + j);
+  }
+  const CommandResult bare = run_sunsim("campaign -q merge " + d + "/sub");  // no campaign: a usage error
+  CHECK(bare.status == 2);
+  CHECK(bare.err.find("--config FILE") != std::string::npos);
+  CHECK(!file_exists(d + "/sub/small.cases.csv"));
+  const CommandResult other = run_sunsim("campaign -q merge " + d + "/sub --config " + cfg + " -o " + d + "/x");
+  CHECK(other.status == 3);  // -o and DIR disagree: refused, nothing written
+  CHECK(other.err.find("--output-dir") != std::string::npos);
+  CHECK(!file_exists(d + "/x"));
+  const CommandResult ms = run_sunsim("campaign -q merge " + d + "/sub --config " + cfg);
+  INFO(ms.err);
+  REQUIRE(ms.status == 0);
+  for (const char* f : {"/small.cases.csv", "/small.campaign.json", "/small.envelope.csv"})
+    CHECK(slurp(d + "/all" + f) == slurp(d + "/sub" + f));
   // a missing shard is named
   std::remove((d + "/sh/small.shard-2-of-3.journal").c_str());
   const CommandResult miss = run_sunsim("campaign -q --config " + cfg + " --merge -o " + d + "/sh");
@@ -424,6 +462,52 @@ TEST_CASE("campaign CLI: an interrupted campaign resumes to the same outputs", "
   }
   for (const char* f : {"/small.cases.csv", "/small.campaign.json", "/small.envelope.csv"})
     CHECK(slurp(ref + f) == slurp(d + "/k" + f));
+}
+
+TEST_CASE("campaign CLI: outputs.case_csv keeps each case's CSV, that of sunsim run on its config", "[campaign][cli]") {
+  const std::string d = make_temp_dir();
+  json c = json::parse(slurp(small_campaign(d, 3, 120)));
+  c["name"] = "kept";
+  SECTION("every row") { c["outputs"] = {{"case_csv", true}}; }
+  SECTION("decimated") { c["outputs"] = {{"case_csv", true}, {"case_csv_interval_s", 10}}; }
+  std::ofstream(d + "/kept.json") << c.dump();
+  const CommandResult r = run_sunsim("campaign -q --config " + d + "/kept.json -o " + d + "/o");
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(list_dir(d + "/o/kept.cases") ==
+        std::set<std::string>{"kept_000000.csv", "kept_000001.csv", "kept_000002.csv"});  // no temporaries left
+  const bool every_row = !c["outputs"].contains("case_csv_interval_s");
+  for (const int k : {0, 2}) {
+    const std::string ks = std::to_string(k);
+    const CommandResult pc = run_sunsim("campaign --config " + d + "/kept.json --case " + ks + " --print-config");
+    REQUIRE(pc.status == 0);
+    const std::string cfg_k = d + "/case" + ks + ".json";
+    std::ofstream(cfg_k) << pc.out;
+    const std::string run_dir = d + "/run" + ks + (every_row ? "a" : "b");
+    const CommandResult run = run_sunsim("run -q --config " + cfg_k + " -o " + run_dir +
+                                         (every_row ? "" : " --set output_interval_s=10"));
+    INFO(run.err);
+    REQUIRE(run.status == 0);
+    const std::string kept = slurp(d + "/o/kept.cases/kept_00000" + ks + ".csv");
+    const std::string alone = slurp(run_dir + "/kept_00000" + ks + ".csv");
+    REQUIRE(!kept.empty());
+    if (every_row) {
+      CHECK(kept == alone);  // byte for byte
+    } else {
+      // every 10th sample of the 1-s grid: the same data rows as a run at output_interval_s = 10 (the header
+      // comment states the run's interval, so the comment lines may differ)
+      auto data_rows = [](const std::string& text) {
+        std::vector<std::string> rows;
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);)
+          if (line.rfind("#", 0) != 0) rows.push_back(line);
+        return rows;
+      };
+      const auto a = data_rows(kept), b = data_rows(alone);
+      CHECK(a.size() == 1 + 120 / 10 + 1);  // header, t = 0, 10, ..., 120
+      CHECK(a == b);
+    }
+  }
 }
 
 TEST_CASE("campaign CLI: failed cases are recorded, the campaign goes on", "[campaign][cli]") {

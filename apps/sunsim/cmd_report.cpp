@@ -8,6 +8,7 @@
 // cannot be written -> adcs::IoError (exit 6). A missing figure is not an error: it is listed in the report and
 // reported on stderr (run scripts/plot.sh first). The report is written to report.md.tmp, then renamed.
 // --html also writes report.html (report_html.hpp: the same text up to the figures, the CSV data, charts, 3-D).
+// --campaign NAME[,NAME...] appends a "Campaigns" section (report_campaign.hpp; report.md only).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -25,6 +26,7 @@
 #include "adcs/output.hpp"
 #include "adcs/units.hpp"
 #include "commands.hpp"
+#include "report_campaign.hpp"
 #include "report_html.hpp"
 
 namespace sunsim {
@@ -36,6 +38,7 @@ using nlohmann::json;
 struct ReportOpts {
   std::string dir;
   std::vector<std::string> runs;
+  std::vector<std::string> campaigns;  // --campaign: NAME.campaign.json in dir (report_campaign.hpp)
   std::string output;  // default <dir>/report.md
   bool html = false;   // also <report>.html (report_html.hpp)
 };
@@ -449,6 +452,10 @@ void execute(const ReportOpts& o, const Context& ctx) {
     }
   }
 
+  // Campaigns (read before anything is written: a missing campaign.json leaves the report as it was)
+  const CampaignSection campaigns = campaign_section(dir, o.campaigns, out_dir);
+  md << campaigns.markdown;
+
   // The page is made before anything is written: a bad CSV leaves neither file half-updated.
   std::string page;
   const fs::path html = fs::path(out).replace_extension(".html");
@@ -473,6 +480,10 @@ void execute(const ReportOpts& o, const Context& ctx) {
     for (const auto& r : runs) std::cerr << " " << r.name;
     std::cerr << ")\n";
   }
+  if (!campaigns.missing_figures.empty()) {
+    std::cerr << "sunsim report: warning: " << campaigns.missing_figures.size() << " campaign figure(s) missing, e.g. "
+              << campaigns.missing_figures.front() << " (run scripts/plot_campaign.sh " << o.dir << " NAME)\n";
+  }
   if (!ctx.quiet) std::cerr << "sunsim report: wrote " << out.string() << "\n";
 }
 
@@ -487,12 +498,17 @@ void add_report_command(CLI::App& app, Context& ctx) {
   sub->add_option("-r,--runs", o->runs, "Run names, comma separated, e.g. case4000,case6000")
       ->required()
       ->delimiter(',');
+  sub->add_option("--campaign", o->campaigns,
+                  "Campaign names (repeatable or comma separated): a section with each one's success rates, "
+                  "statistics and figures, from OUTDIR/NAME.campaign.json and OUTDIR/figures/NAME/")
+      ->delimiter(',');
   sub->add_option("-o,--output", o->output, "Report file (default OUTDIR/report.md; figure paths are relative to it)");
   sub->add_flag("--html", o->html,
                 "Also write the interactive report beside it (OUTDIR/report.html): one self-contained page, no "
                 "network needed, with the report's text, every figure as a zoomable chart and a 3-D replay; "
                 "reads OUTDIR/NAME.csv");
-  sub->footer("Make the figures first: scripts/plot.sh OUTDIR NAME [NAME...]\n" + sub->get_footer());
+  sub->footer("Make the figures first: scripts/plot.sh OUTDIR NAME [NAME...] (and scripts/plot_campaign.sh OUTDIR "
+              "NAME for each --campaign)\n" + sub->get_footer());
   sub->callback([o, &ctx] { execute(*o, ctx); });
 }
 

@@ -5,7 +5,8 @@
 # Everything lands in out/ (or OUTDIR, relative to the current folder; the reports name it as given).
 # Usage: ./run.sh [--campaigns] [OUTDIR]
 #   --campaigns  also runs configs/campaign_acq4000.json (1000 24-h cases) and configs/sweep_gains.json (128),
-#                on every core (the README's "Campaigns" gives their wall time), into OUTDIR
+#                on every core (the README's "Campaigns" gives their wall time), into OUTDIR, draws their
+#                figures (scripts/plot_campaign.sh) and adds their section to report.md (--campaign)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 campaigns=0
@@ -28,14 +29,19 @@ done
 status=0
 for p in "${pids[@]}"; do wait "$p" || status=$?; done
 [ "$status" -eq 0 ] || { echo "run.sh: a simulation failed (exit $status)" >&2; exit "$status"; }
-if [ -x "$root/scripts/plot.sh" ]; then
-  "$root/scripts/plot.sh" "$out" case4000 case6000 case4000_env
-  "$sunsim" report --dir "$out" --runs case4000,case6000,case4000_env --html
-fi
+report_campaigns=()
 if [ "$campaigns" = 1 ]; then
   for c in campaign_acq4000 sweep_gains; do
     "$sunsim" campaign --config "$root/configs/$c.json" --output-dir "$out"
   done
+  "$root/scripts/plot_campaign.sh" "$out" campaign_acq4000 3600
+  "$root/scripts/plot_campaign.sh" "$out" sweep_gains 3600 controller.kp_Nm_rad controller.max_rate_rad_s \
+    wheels.max_speed_rpm
+  report_campaigns=(--campaign campaign_acq4000,sweep_gains)
+fi
+if [ -x "$root/scripts/plot.sh" ]; then
+  "$root/scripts/plot.sh" "$out" case4000 case6000 case4000_env
+  "$sunsim" report --dir "$out" --runs case4000,case6000,case4000_env --html "${report_campaigns[@]}"
 fi
 end=$(date +%s.%N)
 awk -v a="$start" -v b="$end" -v o="$out" 'BEGIN { printf "run.sh: done in %.1f s. Outputs in %s\n", b - a, o > "/dev/stderr" }' 

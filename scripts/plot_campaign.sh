@@ -32,7 +32,7 @@ gnuplot <<GP
 set terminal pngcairo size 900,560 font ",11"
 set grid
 set output "$fig/t_acq_hist.png"
-set title "$name: time to acquire 1 deg for good ($n_all cases)"
+set title "$name: time to acquire 1 deg for good ($n_all cases)" noenhanced
 set xlabel "t_acq_1deg [s]" noenhanced; set ylabel "cases"
 bw = $limit / 30.0
 set boxwidth bw; set style fill solid 0.6
@@ -40,16 +40,16 @@ set arrow 1 from $limit, graph 0 to $limit, graph 1 nohead lw 2 lc rgb "red"
 plot "$tmp/acq" using (bw * floor(\$1 / bw) + bw / 2):(1) smooth freq with boxes title "cases", \
      NaN with lines lw 2 lc rgb "red" title "criterion $limit s"
 set output "$fig/t_acq_cdf.png"
-set title "$name: empirical CDF of the acquisition time"; set ylabel "fraction of all cases"; set yrange [0:1]
+set title "$name: empirical CDF of the acquisition time" noenhanced; set ylabel "fraction of all cases"; set yrange [0:1]
 plot "$tmp/cdf" using 1:2 with steps lw 2 title "ECDF", NaN with lines lw 2 lc rgb "red" title "criterion $limit s"
 unset arrow 1; set autoscale y
 set output "$fig/t_acq_vs_momentum.png"
-set title "$name: acquisition time against the initial body momentum"
+set title "$name: acquisition time against the initial body momentum" noenhanced
 set xlabel "|H0| = |J w0 + J_rw Omega0| [N m s]" noenhanced; set ylabel "t_acq_1deg [s]" noenhanced
 plot "$tmp/acq" using 2:1 with points pt 7 ps 0.5 title "cases"
 if ("$ca" ne "") {
   set output "$fig/t_acq_vs_sun_angle.png"
-  set title "$name: acquisition time against the initial angle between +X and the Sun"
+  set title "$name: acquisition time against the initial angle between +X and the Sun" noenhanced
   set xlabel "angle(+X, Sun) at t = 0 [deg]"; set xrange [0:180]; set xtics 30
   plot "$tmp/acq" using 3:1 with points pt 7 ps 0.5 title "cases"
   unset xrange; set xtics autofreq
@@ -59,12 +59,12 @@ set key autotitle columnhead
 set logscale y; set format y "10^{%L}"
 set xlabel "t [h]"
 set output "$fig/envelope_point_err.png"
-set title "$name: Sun-pointing error across cases (per time bin: each case's largest)"; set ylabel "error [deg]"
+set title "$name: Sun-pointing error across cases (per time bin: each case's largest)" noenhanced; set ylabel "error [deg]"
 plot "$env" using (column("t_start_s") / 3600):"point_err_p5_deg":"point_err_p95_deg" with filledcurves lc rgb "#a0c0ff" title "P5-P95", \
      "" using (column("t_start_s") / 3600):"point_err_p50_deg" with lines lw 2 lc rgb "blue" title "median", \
      "" using (column("t_start_s") / 3600):"point_err_max_deg" with lines lw 1 lc rgb "red" title "worst case"
 set output "$fig/envelope_wheel.png"
-set title "$name: wheel-speed norm across cases"; set ylabel "|Omega| [RPM]" noenhanced
+set title "$name: wheel-speed norm across cases" noenhanced; set ylabel "|Omega| [RPM]" noenhanced
 plot "$env" using (column("t_start_s") / 3600):"wheel_rpm_norm_p5":"wheel_rpm_norm_p95" with filledcurves lc rgb "#a0c0ff" title "P5-P95", \
      "" using (column("t_start_s") / 3600):"wheel_rpm_norm_p50" with lines lw 2 lc rgb "blue" title "median", \
      "" using (column("t_start_s") / 3600):"wheel_rpm_norm_max" with lines lw 1 lc rgb "red" title "worst case"

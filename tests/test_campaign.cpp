@@ -464,7 +464,7 @@ TEST_CASE("campaign CLI: an interrupted campaign resumes to the same outputs", "
     CHECK(slurp(ref + f) == slurp(d + "/k" + f));
 }
 
-TEST_CASE("campaign CLI: outputs.case_csv keeps each case's CSV, that of sunsim run on its config", "[campaign][cli]") {
+TEST_CASE("campaign CLI: outputs.case_csv keeps for each case the CSV of sunsim run on its config", "[campaign][cli]") {
   const std::string d = make_temp_dir();
   json c = json::parse(slurp(small_campaign(d, 3, 120)));
   c["name"] = "kept";

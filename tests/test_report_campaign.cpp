@@ -75,7 +75,7 @@ std::string campaign_file(const std::string& dir, const std::string& name, int c
 
 }  // namespace
 
-TEST_CASE("sunsim report --campaign: success rates, statistics and figures of a campaign", "[report][campaign]") {
+TEST_CASE("sunsim report --campaign: the success rates and statistics and figures of a campaign", "[report][campaign]") {
   testutil::TempDir tmp;
   REQUIRE(!tmp.path.empty());
   const std::string d = tmp.path;

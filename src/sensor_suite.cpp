@@ -46,12 +46,13 @@ SensorSuite::SensorSuite(const SensorSuiteParams& p, std::uint64_t seed, double 
     : p_(p), dt_(dt), gyro_(p.gyro), sun_rng_(seed, "sun_sensor"), gyro_rng_(seed, "gyro"),
       mag_rng_(seed, "magnetometer"), tach_rng_(seed, "tachometer") {
   p_.validate();
+  sun_cos_fov_ = fov_cosines(p_.sun);
 }
 
 SensorReadings SensorSuite::read(const SensorTruth& x) {
   SensorReadings y;
   y.t = x.t;
-  const SunSensorOutput sun = measure_sun(p_.sun, x.s_b, x.sun_fraction, sun_rng_);
+  const SunSensorOutput sun = measure_sun(p_.sun, sun_cos_fov_, x.s_b, x.sun_fraction, sun_rng_);
   y.sun_valid = sun.valid;
   y.sun_light = sun.n_lit > 0 || sun.from_fine;
   y.s_b = sun.valid ? sun.s_b : Vec3::Zero();

@@ -56,7 +56,20 @@ bool css_wls_estimate(const SunSensorParams& p, const std::vector<double>& y, Ve
   return true;
 }
 
+std::vector<double> fov_cosines(const SunSensorParams& p) {
+  std::vector<double> c;
+  c.reserve(p.css.size() + 1);
+  for (const CssParams& d : p.css) c.push_back(std::cos(d.fov_half_angle));
+  c.push_back(std::cos(p.fine_fov_half_angle));
+  return c;
+}
+
 SunSensorOutput measure_sun(const SunSensorParams& p, const Vec3& s_b_true, double sun_fraction, RandomStream& rng) {
+  return measure_sun(p, fov_cosines(p), s_b_true, sun_fraction, rng);
+}
+
+SunSensorOutput measure_sun(const SunSensorParams& p, const std::vector<double>& cos_fov, const Vec3& s_b_true,
+                            double sun_fraction, RandomStream& rng) {
   SunSensorOutput out;
   out.y.resize(p.css.size());
   const bool sunlit = sun_fraction > 0;
@@ -64,12 +77,12 @@ SunSensorOutput measure_sun(const SunSensorParams& p, const Vec3& s_b_true, doub
     const CssParams& c = p.css[k];
     const double e = rng.normal();  // drawn whatever the geometry (header)
     const double cos_inc = c.normal_b.dot(s_b_true);
-    const bool in_fov = cos_inc >= std::cos(c.fov_half_angle) && cos_inc > 0;
+    const bool in_fov = cos_inc >= cos_fov[k] && cos_inc > 0;
     out.y[k] = sunlit && in_fov ? std::max(0.0, c.scale * cos_inc * sun_fraction + c.noise_sigma * e) : 0.0;  // [1]
   }
   if (p.fine) {
     const double e1 = rng.normal(), e2 = rng.normal();
-    if (sunlit && s_b_true.x() >= std::cos(p.fine_fov_half_angle)) {
+    if (sunlit && s_b_true.x() >= cos_fov[p.css.size()]) {
       // Angle noise about body Y and Z (the axes perpendicular to the boresight +X) [4].
       const Vec3 phi(0.0, p.fine_noise_sigma * e1, p.fine_noise_sigma * e2);
       const double a = phi.norm();

@@ -94,6 +94,7 @@ class SensorSuite {
 
  private:
   SensorSuiteParams p_;
+  std::vector<double> sun_cos_fov_;  // fov_cosines(p_.sun), once
   double dt_;
   Gyro gyro_;
   RandomStream sun_rng_, gyro_rng_, mag_rng_, tach_rng_;

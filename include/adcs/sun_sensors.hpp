@@ -57,6 +57,12 @@ struct SunSensorOutput {
 /// true direction turned by a rotation vector (0, sigma e_1, sigma e_2); else the coarse weighted least-squares
 /// estimate css_wls_estimate(). `s_b_true` must be a unit vector, sun_fraction in [0, 1]; assumes valid parameters.
 SunSensorOutput measure_sun(const SunSensorParams& p, const Vec3& s_b_true, double sun_fraction, RandomStream& rng);
+/// The cosines of the fields of view that measure_sun compares with: one per coarse detector, then the fine
+/// sensor's (computed once by a caller that reads at every step: SensorSuite).
+std::vector<double> fov_cosines(const SunSensorParams& p);
+/// measure_sun with the cosines of fov_cosines(p) given: the same readings bit for bit.
+SunSensorOutput measure_sun(const SunSensorParams& p, const std::vector<double>& cos_fov, const Vec3& s_b_true,
+                            double sun_fraction, RandomStream& rng);
 
 /// The coarse estimate [2] from outputs y (one per detector of `css`): the detectors with y_k > lit_threshold
 /// are used, each with weight 1 (all detectors of a set are alike: equal noise) and its output divided by its

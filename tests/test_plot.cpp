@@ -281,6 +281,10 @@ TEST_CASE("plot_modes.sh draws the modes figures of a realistic run and sunsim r
   const std::string md = slurp(dir + "/report.md");
   CHECK(md.find("### Flight-software modes: realistic4000") != std::string::npos);
   CHECK(md.find("### Flight-software modes: case4000") == std::string::npos);
+  // what each run's config switches on, from the resolved configs
+  CHECK(md.find("| orbit | two-body | SGP4 (TLE) |") != std::string::npos);
+  CHECK(md.find("| sensors | ideal | realistic |") != std::string::npos);
+  CHECK(md.find("| flight-software modes | off | on |") != std::string::npos);
   CHECK(md.find("| detumbled (end of DETUMBLE) | -1.0 s") != std::string::npos);  // still detumbling at 1800 s
   CHECK(md.find("(figures/realistic4000/fig21_momentum_bound.png)") != std::string::npos);
   CHECK(md.find("fig21_momentum_bound.pdf) — **figure missing") == std::string::npos);

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -60,8 +61,10 @@ struct FigureInfo {
 const FigureInfo run_figures[] = {
     {"fig01_sun_eci", "Sun unit vector in ECI at the start",
      "3-D view of s_i with the ECI axes, the equator and the first orbit (r_i/|r_i|); the components, right "
-     "ascension and declination are printed. s_i is held constant for the whole run."},
-    {"fig02_true_anomaly", "True anomaly", "Two-body orbit; ν wraps at 360° once per revolution."},
+     "ascension and declination are printed. s_i is held constant for the whole run with the assignment's "
+     "fixed Sun (a moving Sun: its start)."},
+    {"fig02_true_anomaly", "True anomaly",
+     "Two-body orbit (with SGP4: the osculating anomaly); ν wraps at 360° once per revolution."},
     {"fig03_sun_body", "Sun vector in body frame",
      "s_b converges to [1, 0, 0]; the dotted line marks the acquisition to 1°."},
     {"fig04_point_err", "Sun-pointing error",
@@ -370,6 +373,55 @@ void execute(const ReportOpts& o, const Context& ctx) {
   }
 
   md << models_text << "\n";
+  // The table above is the assignment's; what each run's config switches on instead (the resolved configs).
+  {
+    const auto str = [](const json& c, const char* sec, const char* key, const char* dflt) {
+      const auto it = c.find(sec);
+      return it != c.end() && it->is_object() && it->contains(key) && (*it)[key].is_string()
+                 ? (*it)[key].get<std::string>() : std::string(dflt);
+    };
+    const auto on = [](const json& c, const char* sec, const char* key) {
+      const auto it = c.find(sec);
+      return it != c.end() && it->is_object() && it->value(key, false);
+    };
+    md << "What each run's config switches on beyond the assignment's models (every other model off):\n\n";
+    table_head(md, "model", runs);
+    const auto row = [&](const char* label, const std::function<std::string(const json&)>& f) {
+      std::vector<std::string> cells;
+      for (const auto& r : runs) cells.push_back(f(r.config));
+      table_row(md, label, cells);
+    };
+    row("orbit", [&](const json& c) { return str(c, "orbit", "model", "two_body") == "sgp4" ? std::string("SGP4 (TLE)") : std::string("two-body"); });
+    row("Sun", [&](const json& c) {
+      const std::string m = str(c, "sun", "model", "fixed_at_epoch");
+      return m == "fixed_at_epoch" ? std::string("fixed at the epoch") : m + ", moving, seen from the satellite";
+    });
+    row("eclipse", [&](const json& c) { return str(c, "eclipse", "model", "none"); });
+    row("disturbance torques", [&](const json& c) {
+      std::string d;
+      for (const char* k : {"gravity_gradient", "residual_dipole", "aero_drag", "srp"})
+        if (on(c, "disturbances", k)) d += (d.empty() ? "" : ", ") + std::string(k);
+      return d.empty() ? std::string("none") : d;
+    });
+    row("sensors", [&](const json& c) { return str(c, "sensors", "model", "ideal"); });
+    row("wheel imperfections", [&](const json& c) {
+      const auto w = c.find("wheels");
+      if (w == c.end() || !w->is_object() || !w->contains("imperfections")) return std::string("none");
+      std::string d;
+      const json& im = (*w)["imperfections"];
+      for (const char* k : {"coulomb_Nm", "viscous_Nms_rad", "stribeck_Nm", "torque_noise_Nm", "command_quantum_Nm"})
+        if (im.contains(k) && im[k].is_number() && im[k].get<double>() != 0) d += (d.empty() ? "" : ", ") + std::string(k);
+      bool misaligned = false;
+      if (im.contains("axes_misalignment_deg") && im["axes_misalignment_deg"].is_array())
+        for (const auto& r : im["axes_misalignment_deg"])
+          if (r.is_array())
+            for (const auto& v : r) misaligned = misaligned || (v.is_number() && v.get<double>() != 0);
+      if (misaligned) d += (d.empty() ? "" : ", ") + std::string("axes_misalignment_deg");
+      return d.empty() ? std::string("none") : d;
+    });
+    row("flight-software modes", [&](const json& c) { return on(c, "modes", "enabled") ? std::string("on") : std::string("off"); });
+    md << "\n";
+  }
 
   // Parameters
   md << "## Parameters of the runs (resolved configs)\n\n";

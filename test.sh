@@ -11,6 +11,7 @@
 #   3. build-fuzz/  a smoke of each libFuzzer harness (fuzz/run.sh TARGET 15: the corpus, then 15 s), if clang++
 #                   is present (scripts/setup.sh installs it).
 # Between 1 and 2, the Python package (python/tests, pytest): a venv build-py/venv made once with the test
+# dependencies (installed in the background while pass 1 builds: mostly downloads; log build-py/test-deps.log),
 # dependencies from PyPI, the package pip-installed into it (again only when its sources or the version changed;
 # CMake rebuilds incrementally in build-py/cmake-*), then pytest, which compares it with build/sunsim.
 # SUNSIM_TEST_QUICK=1 ./test.sh runs pass 1 and the Python tests only (while editing; CI runs everything);
@@ -19,19 +20,26 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${SUNSIM_BUILD_DIR:-$root/build}"
 
-python_tests() {
-  local venv="$root/build-py/venv" py_deps stamp key
+venv="$root/build-py/venv"
+# The venv and the test dependencies from PyPI (once; mostly downloads: the full run starts it in the background
+# while the C++ builds, and waits for it before the Python tests).
+python_deps() {
+  local py_deps stamp
   py_deps="pytest numpy pandas dask[distributed] nbclient nbformat ipykernel matplotlib scikit-build-core nanobind"
   if [ ! -x "$venv/bin/python" ]; then
     mkdir -p "$root/build-py"
-    python3 -m venv "$venv" || { echo "test.sh: python3 -m venv failed (Debian: apt-get install python3-venv)" >&2; exit 1; }
+    python3 -m venv "$venv" || { echo "test.sh: python3 -m venv failed (Debian: apt-get install python3-venv)" >&2; return 1; }
   fi
   stamp="$venv/.sunsim-test-deps"
   if [ "$(cat "$stamp" 2>/dev/null)" != "$py_deps" ]; then
     # shellcheck disable=SC2086
-    "$venv/bin/python" -m pip install -q --upgrade pip $py_deps
+    "$venv/bin/python" -m pip install -q --upgrade pip $py_deps || return 1
     echo "$py_deps" >"$stamp"
   fi
+}
+
+python_tests() {
+  local key
   # The package's inputs and the version it reports (git describe, as sunsim --version): reinstall when they change.
   key="$( (git -C "$root" describe --always --dirty --tags 2>/dev/null || true
            cd "$root" && find CMakeLists.txt pyproject.toml cmake src include python/CMakeLists.txt python/src \
@@ -49,12 +57,25 @@ if [ "${SUNSIM_TEST_ONLY:-}" = python ]; then
   "$root/scripts/setup.sh"
   [ -f "$build/CMakeCache.txt" ] || cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$build" -j"$(nproc)" --target sunsim -- --no-print-directory >/dev/null
+  python_deps || exit 1
   python_tests
   exit 0
 fi
 
+"$root/scripts/setup.sh"
+mkdir -p "$root/build-py"
+deps_log="$root/build-py/test-deps.log"
+python_deps >"$deps_log" 2>&1 &
+deps_pid=$!
+trap 'kill "$deps_pid" 2>/dev/null || true' EXIT  # a failed build does not leave pip running
 "$root/scripts/build.sh"
 (cd "$build" && ctest --output-on-failure -j"$(nproc)")
+if ! wait "$deps_pid"; then
+  cat "$deps_log" >&2
+  echo "test.sh: the Python test dependencies could not be installed (log: $deps_log)" >&2
+  exit 1
+fi
+trap - EXIT
 python_tests
 [ "${SUNSIM_TEST_QUICK:-0}" = 1 ] && exit 0
 

@@ -11,8 +11,8 @@
 #   3. build-fuzz/  a smoke of each libFuzzer harness (fuzz/run.sh TARGET 15: the corpus, then 15 s), if clang++
 #                   is present (scripts/setup.sh installs it).
 # Between 1 and 2, the Python package (python/tests, pytest): a venv build-py/venv made once with the test
-# dependencies (installed in the background while pass 1 builds: mostly downloads; log build-py/test-deps.log),
-# dependencies from PyPI, the package pip-installed into it (again only when its sources or the version changed;
+# dependencies from PyPI (installed in the background while pass 1 builds: mostly downloads; log
+# build-py/test-deps.log), the package pip-installed into it (again only when its sources or the version changed;
 # CMake rebuilds incrementally in build-py/cmake-*), then pytest, which compares it with build/sunsim.
 # SUNSIM_TEST_QUICK=1 ./test.sh runs pass 1 and the Python tests only (while editing; CI runs everything);
 # SUNSIM_TEST_ONLY=python ./test.sh builds only build/sunsim and runs the Python tests.

@@ -35,6 +35,9 @@ using clk = std::chrono::steady_clock;
 
 namespace {
 double seconds_since(clk::time_point t0) { return std::chrono::duration<double>(clk::now() - t0).count(); }
+struct Drop final : SampleSink {
+  void on_sample(const Sample&) override {}
+};
 double thread_cpu_s() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -55,9 +58,7 @@ double case_cpu(const std::string& src, const std::string& name, const std::stri
   const IgrfModel igrf = IgrfModel::load(rc.igrf_coeffs);
   RunOptions opt;
   opt.environment_ahead = false;
-  struct Drop final : SampleSink {
-    void on_sample(const Sample&) override {}
-  } drop;
+  Drop drop;
   const double c0 = thread_cpu_s();
   run_simulation(rc.scenario, igrf, drop, opt);
   return thread_cpu_s() - c0;
@@ -66,9 +67,6 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
-struct Drop final : SampleSink {
-  void on_sample(const Sample&) override {}
-};
 volatile double g_sink = 0;  // keeps the micro-benchmarks from being optimised away
 }  // namespace
 

@@ -47,7 +47,7 @@ rows=$(grep -c -v '^#' "$csv"); dec=$(( (rows + 19999) / 20000 ))
 awk -F, -v dec="$dec" -v J="$J" -v jrw="$jrw" -v wmax="$wmax" -v mmax="$mmax" -v off="$off" -v d="$tmp" '
   /^#/ { next }
   !h { h = 1; for (i = 1; i <= NF; ++i) c[$i] = i; split(J, j, " "); pi = atan2(0, -1)
-       meff = mmax * (1 - off); rpm = pi / 30; tr = tb = tg = -1; next }
+       meff = mmax * (1 - off); rpm = pi / 30; tr = tb = tg = -1; tdet = tarc = tarc_end = ths = -1; nh = 0; next }
   { t = $c["t_s"]; m = $c["mode"] + 0; lit = ($c["sun_fraction"] >= 1)
     wx = $c["w_b_bi_x_rad_s"]; wy = $c["w_b_bi_y_rad_s"]; wz = $c["w_b_bi_z_rad_s"]
     ox = $c["Omega_rw_x_rpm"] * rpm; oy = $c["Omega_rw_y_rpm"] * rpm; oz = $c["Omega_rw_z_rpm"] * rpm
@@ -67,6 +67,13 @@ awk -F, -v dec="$dec" -v J="$J" -v jrw="$jrw" -v wmax="$wmax" -v mmax="$mmax" -v
     if (!lit && e0 < 0) e0 = t
     if (lit && e0 >= 0) { print e0, t > d "/ecl.dat"; e0 = -1 }
     bprev = $c["b_norm_nT"] * 1e-9; xprev = bxh; tprev = t
+    # H along the Sun line and across it; the first sunlit arc after DETUMBLE; |H| and the bound sum each hour
+    hs = hx * $c["s_b_x"] + hy * $c["s_b_y"] + hz * $c["s_b_z"]; hp = sqrt(H * H > hs * hs ? H * H - hs * hs : 0)
+    if (tdet < 0 && m != 0 && n > 0) tdet = t
+    if (tdet >= 0 && tarc < 0 && lit) { tarc = t; arc_hs = hs; arc_hp = hp }
+    if (tarc >= 0 && tarc_end < 0 && !lit) tarc_end = t
+    if (ths < 0 && (hs < 0 ? -hs : hs) < jrw * wmax * pi / 30) ths = t
+    if (t >= 3600 * nh) { hh[nh] = H; hc[nh] = cum2; nh++ }
     thr = 0.2 * jrw * wmax * pi / 30   # N m s: 20 % of one wheel (the wheel-speed norm at 20 % of the limit)
     if (H < thr && tr < 0) tr = t; if (H0 - cum < thr && tb < 0) tb = t; if (H0 - cum2 < thr && tg < 0) tg = t
     if (n++ % dec) next
@@ -90,7 +97,13 @@ awk -F, -v dec="$dec" -v J="$J" -v jrw="$jrw" -v wmax="$wmax" -v mmax="$mmax" -v
   END { print t0m, tprev, m0 > d "/modes.dat"; if (e0 >= 0) print e0, tprev > d "/ecl.dat"
         printf "hw1 = %.10g\nhw3 = %.10g\nmeff = %.10g\n", jrw * wmax * pi / 30, sqrt(3) * jrw * wmax * pi / 30, meff > d "/vars.gp"
         printf "%s: |H| below 20 %% of one wheel (%.3g N m s): the run at %.0f s, the best case along its H at %.0f s, any law at %.0f s (-1: never)\n", \
-          FILENAME, thr, tr, tg, tb > "/dev/stderr" }
+          FILENAME, thr, tr, tg, tb > "/dev/stderr"
+        printf "%s: DETUMBLE left at %.0f s; the first sunlit arc after it %.0f-%.0f s, at its start H.s = %.1f N m s along the Sun and |H_perp| = %.1f N m s across it; |H.s| below one wheel (%.3g N m s) from %.0f s\n", \
+          FILENAME, tdet, tarc, tarc_end, arc_hs, arc_hp, jrw * wmax * pi / 30, ths > "/dev/stderr"
+        printf "%s: momentum removed each hour over the best case along the run H:", FILENAME > "/dev/stderr"
+        for (k = 0; k + 1 < nh && hh[k] > thr; k++)
+          printf " %d-%d h %.0f %%", k, k + 1, 100 * (hh[k] - hh[k + 1]) / (hc[k + 1] - hc[k]) > "/dev/stderr"
+        printf "\n" > "/dev/stderr" }
 ' "$csv"
 touch "$tmp/ecl.dat"
 for fmt in png pdf; do

@@ -36,7 +36,8 @@ Rates body_rates(const BodyParams& p, const WheelImperfections& wi, const HeldIn
   Vec3 tau_net = u.tau_rw_b - f;
   for (int k = 0; k < 3; ++k)
     if (u.clamp_mask & (1 << k)) tau_net[k] = 0;
-  const Mat3 Mi = M_inv ? M_inv[u.clamp_mask & 7] : system_matrix(p, A, u.clamp_mask).inverse();
+  Mat3 computed;  // only without the cached inverses
+  const Mat3& Mi = M_inv ? M_inv[u.clamp_mask & 7] : (computed = system_matrix(p, A, u.clamp_mask).inverse());
   return {Mi * (tau_ext - A * tau_net - w.cross(H)), tau_net, f};
 }
 }  // namespace

@@ -25,19 +25,8 @@ Plant::Plant(const Mat3& J_b, const WheelParams& wheels, const IntegratorSetting
     for (int mask = 0; mask < 8; ++mask) m_.general_M_inv[mask] = general_system_inverse(m_.body, imperfect->axes, mask);
   }
   integ_ = make_integrator(integrator, state_size, &Plant::rhs, &m_);
-  for (int mask = 0; mask < 8; ++mask) {
-    if (!m_.general) {
-      M_inv_norm_ = std::max(M_inv_norm_, m_.body.M_inv(mask).norm());
-      continue;
-    }
-    // the general system matrix J_b - J_rw A (I - P) A^T of the clamp pattern P
-    Mat3 free = Mat3::Identity();
-    for (int k = 0; k < 3; ++k)
-      if (mask & (1 << k)) free(k, k) = 0;
-    const Mat3& A = m_.general->axes;
-    const Mat3 M = J_b - wheels.J_rw * A * free * A.transpose();
-    M_inv_norm_ = std::max(M_inv_norm_, M.inverse().norm());
-  }
+  for (int mask = 0; mask < 8; ++mask)  // the system inverses of every clamp pattern (the general ones: above)
+    M_inv_norm_ = std::max(M_inv_norm_, (m_.general ? m_.general_M_inv[mask] : m_.body.M_inv(mask)).norm());
 }
 
 void Plant::Model::rhs(const HeldInputs& in, double t, const double* x, double* xdot) const {

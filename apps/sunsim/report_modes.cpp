@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "adcs/orbit.hpp"
+#include "adcs/tle.hpp"
+
 namespace sunsim {
 
 using nlohmann::json;
@@ -35,15 +38,18 @@ void modes_section(std::ostringstream& md, const std::string& name, const json& 
   const double p99 = get(summary, "point_err_p99_sunlit_deg"), reacq = get(summary, "reacq_max_s");
   const double w6 = get(summary, "wheel_rpm_norm_6h"), w12 = get(summary, "wheel_rpm_norm_12h");
   const double wlim = get(summary, "wheel_limit_rpm");
-  // the orbit period: from the TLE's mean motion (revolutions per day) or the semi-major axis
+  // the orbit period: from the TLE's mean motion (tle.hpp's parser) or the two-body semi-major axis
   double period = std::nan("");
   if (const auto o = config.find("orbit"); o != config.end() && o->is_object()) {
-    if (o->contains("tle") && (*o)["tle"].is_array() && !(*o)["tle"].empty()) {
-      const std::string l2 = (*o)["tle"].back().get<std::string>();
-      if (l2.size() >= 63) period = 86400.0 / std::stod(l2.substr(52, 11));
+    if (o->contains("tle") && (*o)["tle"].is_array() && (*o)["tle"].size() >= 2) {
+      const json& l = (*o)["tle"];
+      try {
+        period = 2 * M_PI / (adcs::parse_tle(l[l.size() - 2].get<std::string>(), l.back().get<std::string>()).mean_motion / 60);
+      } catch (const std::exception&) {  // the run's own config: it parsed when the run started
+      }
     } else if (o->contains("semi_major_axis_km")) {
       const double a = (*o)["semi_major_axis_km"].get<double>() * 1e3;
-      period = 2 * M_PI * std::sqrt(a * a * a / 3.986004418e14);
+      period = 2 * M_PI * std::sqrt(a * a * a / adcs::earth::mu);
     }
   }
   md << "### Flight-software modes: " << name << "\n\n";

@@ -53,7 +53,7 @@ void ModeParams::validate() const {
   if (!(friction_ff_viscous >= 0 && std::isfinite(friction_ff_viscous)))
     bad("modes.friction_ff_viscous_Nms_rad", friction_ff_viscous, "must be >= 0");
   if (!(friction_ff_smoothing > 0 && std::isfinite(friction_ff_smoothing)))
-    bad("modes.friction_ff_smoothing_rpm", friction_ff_smoothing * 60 / (2 * 3.14159265358979323846), "must be > 0");
+    bad("modes.friction_ff_smoothing_rpm", units::rad_s_to_rpm(friction_ff_smoothing), "must be > 0");
 }
 
 ModeManager::ModeManager(const ModeParams& p) : p_(p), mode_(p.initial) { p_.validate(); }

@@ -333,7 +333,7 @@ namespace {
 /// The metrics whose -1 means "never happened" (metrics.hpp).
 constexpr const char* never_metrics[] = {
     "t_acq_1deg_s", "t_acq_0p1deg_s", "t_first_0p01deg_s", "max_point_err_after_acq_deg",
-    "max_point_err_hold_deg", "wheel_rpm_norm_6h", "wheel_rpm_norm_12h", "t_acq_1deg_sunlit_s",
+    "max_point_err_hold_deg", "wheel_rpm_norm_6h", "wheel_rpm_norm_max_after_6h", "wheel_rpm_norm_12h", "t_acq_1deg_sunlit_s",
     "t_acq_0p1deg_sunlit_s", "t_first_0p1deg_sunlit_s", "max_point_err_sunlit_deg"};
 
 json summary_json(const Summary& s, const Scenario& sc) {
@@ -352,6 +352,7 @@ json summary_json(const Summary& s, const Scenario& sc) {
   j["max_wheel_overshoot_rpm"] = rpm(s.max_speed_overshoot);
   j["wheel_rpm_norm_6h"] = rpm(s.wheel_speed_norm_6h);
   j["wheel_rpm_norm_12h"] = rpm(s.wheel_speed_norm_12h);
+  j["wheel_rpm_norm_max_after_6h"] = rpm(s.wheel_speed_norm_max_after_6h);
   j["wheel_rpm_norm_end"] = rpm(s.wheel_speed_norm_end);
   j["wheel_saturated_s"] = s.wheel_saturated_time;
   j["max_wheel_torque_Nm"] = s.max_wheel_torque;

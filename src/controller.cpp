@@ -59,12 +59,14 @@ Commands SunPointingController::step(const SensorReadings& y) {
   return compute(z);
 }
 
-Commands SunPointingController::compute(const SensorReadings& y) const {
+Commands SunPointingController::compute(const SensorReadings& y) const { return compute(y, nullptr); }
+
+Commands SunPointingController::compute(const SensorReadings& y, const MomentumCommand* mm) const {
   Commands out;
   if (!y.sun_valid) {  // no Sun vector: damp the rate, keep unloading
     out.point_err = -1;
     out.u_b = -c_.kd * y.w_b_bi;
-    return finish(out, y);
+    return finish(out, y, mm);
   }
   // Pointing error as a rotation vector: the axis x_hat x s_b turns +X toward the Sun.
   const Vec3 c = Vec3::UnitX().cross(y.s_b);
@@ -81,21 +83,25 @@ Commands SunPointingController::compute(const SensorReadings& y) const {
   Vec3 w_ref = (c_.kp / c_.kd) * e;
   const double n = w_ref.norm();
   if (n > c_.w_max) w_ref *= c_.w_max / n;
+  if (mm) w_ref += mm->w_extra_b;
   out.u_b = c_.kd * (w_ref - y.w_b_bi);
-  return finish(out, y);
+  if (mm) out.u_b += mm->u_extra_b;
+  return finish(out, y, mm);
 }
 
-Commands SunPointingController::track_rate(const SensorReadings& y, const Vec3& w_ref) const {
+Commands SunPointingController::track_rate(const SensorReadings& y, const Vec3& w_ref,
+                                           const MomentumCommand* mm) const {
   Commands out;
   out.point_err = -1;
   out.u_b = c_.kd * (w_ref - y.w_b_bi);
-  return finish(out, y);
+  return finish(out, y, mm);
 }
 
-Commands SunPointingController::finish(Commands out, const SensorReadings& y) const {
-  // Unloading: the assignment's law on the measured wheel momentum and field.
+Commands SunPointingController::finish(Commands out, const SensorReadings& y, const MomentumCommand* mm) const {
+  // Unloading: the assignment's law on the measured wheel momentum and field (or on the momentum a managing
+  // software chose).
   if (c_.unloading) {
-    out.m_mtq_b = mtq_dipole(m_, w_.J_rw * y.Omega_rw, y.b_b);
+    out.m_mtq_b = mm ? mtq_dipole(m_, mm->h_unload_b, y.b_b) : mtq_dipole(m_, w_.J_rw * y.Omega_rw, y.b_b);
   } else {
     out.m_mtq_b.setZero();
   }

@@ -28,24 +28,32 @@ Commands ModedFlightSoftware::fly(const SensorReadings& y) {
   const Mode before = manager_.mode();
   const Mode m = manager_.update({y.t, y.w_b_bi.norm(), y.sun_valid, y.sun_light});
   if (m == Mode::detumble && before != Mode::detumble) bdot_.reset();  // no derivative across the gap
+  // the momentum management (off: null, the assignment's unloading); it uses the Sun estimate of the last step
+  // (0.1 s old: immaterial for the momentum, which the coils change over minutes)
+  MomentumCommand mm_cmd;
+  const MomentumCommand* mm = nullptr;
+  if (p_.momentum_management) {
+    mm_cmd = modes::manage_momentum(p_, w_, y, *est_, m == Mode::sun_pointing || m == Mode::eclipse);
+    mm = &mm_cmd;
+  }
   switch (m) {
     case Mode::detumble:
       if (y.sun_valid) est_->measure(y.s_b, dt, 0); else if (est_->have) est_->propagate(w_mean, dt);
-      return p_.detumble_wheels ? modes::detumble_with_wheels(law_, y) : modes::detumble(bdot_, y);
+      return p_.detumble_wheels ? modes::detumble_with_wheels(law_, y, mm) : modes::detumble(bdot_, y);
     case Mode::sun_search:
       if (y.sun_valid) est_->measure(y.s_b, dt, 0); else if (est_->have) est_->propagate(w_mean, dt);
-      return modes::sun_search(law_, p_, y);
+      return modes::sun_search(law_, p_, y, mm);
     case Mode::sun_pointing:
-      if (!y.sun_valid) return modes::eclipse(law_, *est_, w_mean, dt, y);  // until the manager confirms a loss
-      return modes::sun_pointing(law_, p_, *est_, dt, y);
+      if (!y.sun_valid) return modes::eclipse(law_, *est_, w_mean, dt, y, mm);  // until the manager confirms a loss
+      return modes::sun_pointing(law_, p_, *est_, dt, y, mm);
     case Mode::eclipse:
       if (y.sun_valid) {  // until the manager confirms the Sun: take it, keep holding
         est_->measure(y.s_b, dt, 0);
         SensorReadings z = y;
         z.s_b = est_->s_b;
-        return law_.compute(z);
+        return law_.compute(z, mm);
       }
-      return modes::eclipse(law_, *est_, w_mean, dt, y);
+      return modes::eclipse(law_, *est_, w_mean, dt, y, mm);
   }
   return law_.compute(y);
 }

@@ -89,6 +89,7 @@ void RunMetrics::add(const MetricsSample& s) {
   sum_.max_wheel_torque = std::max(sum_.max_wheel_torque, s.tau_rw_b.cwiseAbs().maxCoeff());
   sum_.max_dipole = std::max(sum_.max_dipole, s.m_mtq_b.cwiseAbs().maxCoeff());
   if (std::fabs(t - 6 * 3600.0) < 0.5 * dt_) sum_.wheel_speed_norm_6h = s.Omega_rw.norm();
+  if (t > 6 * 3600.0 - 0.5 * dt_) sum_.wheel_speed_norm_max_after_6h = std::max(sum_.wheel_speed_norm_max_after_6h, s.Omega_rw.norm());
   if (std::fabs(t - 12 * 3600.0) < 0.5 * dt_) sum_.wheel_speed_norm_12h = s.Omega_rw.norm();
   // disturbances
   sum_.max_dist_torque_gg = std::max(sum_.max_dist_torque_gg, s.tau_gg_b.norm());

@@ -107,6 +107,7 @@ Mat3 renormalise(double* x, double t, RunMetrics& metrics, Vec4& q_out) {
 /// quasi-minimum-time criterion, not a sharp optimum), J_min the smallest principal moment.
 ModeParams resolved_modes(const Scenario& sc, const Environment& env) {
   ModeParams m = sc.modes;
+  m.inertia = sc.J_b;  // the software's inertia: the spacecraft's (no error modelled)
   if (m.bdot_gain > 0) return m;
   const EnvironmentSample e0 = env.at(0);
   const KeplerElements el = kepler_from_rv(e0.orbit.r_i, e0.orbit.v_i);

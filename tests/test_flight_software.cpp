@@ -10,9 +10,14 @@
 // 3. Every mode transition of a realistic run obeys its rule as seen in the output samples: DETUMBLE left only
 //    after the measured |w| stayed below the exit rate for the dwell; ECLIPSE entered only in shadow with no light;
 //    SUN_POINTING entered only on a Sun vector valid for the confirmation time.
-// 4. realistic4000.json meets the issue's table where the hardware allows (README: detumbled within two orbits,
-//    the 99th percentile in sunlight <= 0.5 deg, re-acquisition after eclipses <= 600 s, every limit held); the
-//    targets it cannot meet are shown in the README with the physical bound, not asserted here.
+// 4. The momentum management: with an excess along the Sun line the coils' torque removes it at the largest rate
+//    any saturated coil triad can, m_max (|b_y| + |b_z|) for s = +X (the maximum of m . (b x s) over the box),
+//    faster than the assignment's law on the wheels' momentum; the roll turns the body about the Sun line toward
+//    the nearest Y-Z diagonal of H, and not at all when H is on it.
+// 5. realistic4000.json meets the issue's table where the hardware allows (README: detumbled within two orbits,
+//    the 99th percentile in sunlight <= 0.5 deg, re-acquisition after eclipses <= 600 s, every limit held, the
+//    wheel-speed norm below 20 % of the limit from 6 h on); the one it cannot meet (acquisition within the first
+//    sunlit arc) is shown in the README with the physical bound (fig. 22), not asserted here.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -90,10 +95,57 @@ TEST_CASE("bad wheel-friction feed-forward and mode keys are refused with the ke
   p.friction_ff_smoothing = 0;
   CHECK_THROWS_WITH(p.validate(), Catch::Contains("modes.friction_ff_smoothing_rpm"));
   CHECK_THROWS_WITH(scenario("realistic4000", {"modes.detumble_wheels=1"}), Catch::Contains("modes.detumble_wheels"));
+  CHECK_THROWS_WITH(scenario("realistic4000", {"modes.momentum_margin=0"}), Catch::Contains("modes.momentum_margin"));
+  CHECK_THROWS_WITH(scenario("realistic4000", {"modes.roll_rate_deg_s=-0.1"}), Catch::Contains("modes.roll_rate_deg_s"));
   CHECK_THROWS_WITH(scenario("realistic4000", {"modes.initial_mode=\"hover\""}),
                     Catch::Contains("modes.initial_mode") && Catch::Contains("hover") && Catch::Contains("\"detumble\""));
   CHECK_THROWS_WITH(scenario("realistic4000", {"modes.friction_ff_viscous_Nms_rad=-1"}),
                     Catch::Contains("modes.friction_ff_viscous_Nms_rad"));
+}
+
+TEST_CASE("the momentum management removes first what keeps the Sun from being held, and rolls H across it onto "
+          "the wheels' diagonal", "[modes]") {
+  ModeParams p = pointing_modes();
+  p.momentum_management = true;
+  p.inertia = Vec3(310, 360, 530).asDiagonal();
+  const ControllerParams c;
+  const WheelParams w;
+  const MtqParams m;
+  const double cap = p.momentum_margin * w.J_rw * w.Omega_max;  // 6.40 N m s per wheel while pointing
+  auto at_rest = [&](const Vec3& h, const Vec3& b) {
+    SensorReadings y;
+    y.s_b = Vec3::UnitX();
+    y.w_b_bi = Vec3::Zero();
+    y.b_b = b;
+    y.Omega_rw = h / w.J_rw;
+    return y;
+  };
+  auto second_step = [&](ModedFlightSoftware& f, SensorReadings y) {  // the first one takes the Sun estimate
+    f.step(y);
+    y.t = 0.1;
+    return f.step(y);
+  };
+  // H.s = 7.6 N m s > cap; b nearly across X, where the assignment's law on h = J_rw Omega turns coil Y the
+  // other way (its b x h has the sign of -b_z on Y)
+  const Vec3 h(7.6, 0.5, -1.0), b(3e-5, 1e-5, -0.2e-5);
+  ModedFlightSoftware managed(p, c, w, m), plain(pointing_modes(), c, w, m);
+  const Commands a = second_step(managed, at_rest(h, b)), o = second_step(plain, at_rest(h, b));
+  const double best = -m.m_max * (std::fabs(b.y()) + std::fabs(b.z()));  // N m, d(H.s)/dt at best: -3.6e-4
+  INFO("d(H.s)/dt: managed " << a.tau_mtq_b.x() << ", the assignment's law " << o.tau_mtq_b.x() << " N m");
+  CHECK(a.tau_mtq_b.x() == Approx(best).epsilon(1e-12));
+  // the assignment's law: coil Y works against the excess, -m_max (|b_y| - |b_z|) = -2.4e-4 N m
+  CHECK(o.tau_mtq_b.x() == Approx(-m.m_max * (std::fabs(b.y()) - std::fabs(b.z()))).epsilon(1e-12));
+  // the roll: H across X along +Y (psi = 0, 45 deg from the diagonal): turn at -roll_rate about +X (psi grows at
+  // -w_x); s = +X exactly and the body at rest: the law's torque is kd (w_ref - w) = -kd roll_rate about X
+  const Commands r = second_step(managed, at_rest(Vec3(3, 7, 0), b));
+  CHECK(7 > cap);
+  CHECK(r.u_b.x() == Approx(-c.kd * p.roll_rate).epsilon(1e-12));
+  CHECK(r.u_b.tail<2>().norm() < 1e-15);
+  ModedFlightSoftware on_diagonal(p, c, w, m);
+  const Commands d = second_step(on_diagonal, at_rest(Vec3(3, 5, 5), b));
+  CHECK(d.u_b.norm() < 1e-15);
+  // off, nothing of it: the assignment's unloading of J_rw Omega
+  CHECK(o.m_mtq_b == mtq_dipole(m, w.J_rw * at_rest(h, b).Omega_rw, b));
 }
 
 TEST_CASE("the momentum-exchange DETUMBLE stops the body within an orbit, where B-dot is still at work after 2 h",
@@ -175,6 +227,8 @@ TEST_CASE("realistic4000 meets the issue's table where the hardware allows it (2
   CHECK(s.max_wheel_speed <= sc.wheels.Omega_max * (1 + 1e-9));
   CHECK(s.max_wheel_torque <= sc.wheels.tau_max * (1 + 1e-12));
   CHECK(s.max_dipole <= sc.mtq.m_max);
-  CHECK(s.wheel_speed_norm_12h < 0.2 * sc.wheels.Omega_max);  // the 20 % of the issue, reached by 6.5 h (README)
+  // the 20 % of the issue from 6 h on: 584 RPM at most (README; 11 of 12 seeds meet it, within 5 % of the floor)
+  CHECK(s.wheel_speed_norm_max_after_6h >= 0);
+  CHECK(s.wheel_speed_norm_max_after_6h < 0.2 * sc.wheels.Omega_max);
   CHECK(s.eclipses >= 14);
 }

@@ -180,6 +180,7 @@ const MetricInfo metrics[] = {
     {"wheel_limit_rpm", "wheel speed limit", "RPM", Kind::value, 6},
     {"wheel_saturated_s", "time with a wheel held at its speed limit by the limiter", "s", Kind::value, 6},
     {"wheel_rpm_norm_6h", "wheel speed norm |Omega| at 6 h", "RPM", Kind::sentinel, 3},
+    {"wheel_rpm_norm_max_after_6h", "largest wheel speed norm from 6 h on", "RPM", Kind::sentinel, 3},
     {"wheel_rpm_norm_12h", "wheel speed norm at 12 h", "RPM", Kind::sentinel, 3},
     {"wheel_rpm_norm_end", "wheel speed norm at the end", "RPM", Kind::sentinel, 3},
     {"h_rw_norm_end_Nms", "wheel momentum norm at the end", "N m s", Kind::value, 3},

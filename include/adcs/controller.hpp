@@ -42,6 +42,14 @@ struct Commands {
   double point_err = 0;           // rad, angle between +X and the measured (or estimated) Sun vector; -1: no Sun vector
 };
 
+/// What a momentum-managing flight software adds to the law (modes.hpp, momentum management): the momentum the
+/// coils unload instead of the wheels' J_rw Omega, and a rate about the Sun line added to the rate command.
+struct MomentumCommand {
+  Vec3 h_unload_b = Vec3::Zero();  // N m s, body frame: the unloading law's h (m = sat(b x k h / b_avg^2))
+  Vec3 w_extra_b = Vec3::Zero();   // rad/s, body frame: added to w_ref after its saturation (pointing only)
+  Vec3 u_extra_b = Vec3::Zero();   // N m, body frame: added to the body torque u (pointing only)
+};
+
 /// A fixed inertial direction s_b seen from a body turning at w_mean (rad/s, held) for dt: rotated by |w| dt
 /// about -w (Rodrigues), i.e. ds_b/dt = -w x s_b solved exactly; unchanged for w = 0 or dt <= 0.
 Vec3 propagate_direction_b(const Vec3& s_b, const Vec3& w_mean, double dt);
@@ -67,15 +75,18 @@ class SunPointingController final : public AttitudeController {
   Commands step(const SensorReadings& y) override;
   /// The law itself: a pure function of the readings (rate damping when y.sun_valid is false).
   Commands compute(const SensorReadings& y) const;
+  /// The law with a momentum-managing software's additions (mm null: exactly compute(y)).
+  Commands compute(const SensorReadings& y, const MomentumCommand* mm) const;
   /// The rate loop alone toward w_ref (u = kd (w_ref - w)), with the unloading and the wheel limits of the law
   /// (the flight-software modes that do not point: rate damping, Sun search).
-  Commands track_rate(const SensorReadings& y, const Vec3& w_ref) const;
+  Commands track_rate(const SensorReadings& y, const Vec3& w_ref, const MomentumCommand* mm = nullptr) const;
   /// 2 (SUN_POINTING) on a measured Sun vector, 3 (ECLIPSE) on the propagated one or while damping (modes.hpp).
   int mode() const override { return mode_; }
   const ControllerParams& params() const { return c_; }
 
  private:
-  Commands finish(Commands out, const SensorReadings& y) const;  // unloading and the wheel torques for out.u_b
+  // unloading (of mm->h_unload_b, else of J_rw Omega) and the wheel torques for out.u_b
+  Commands finish(Commands out, const SensorReadings& y, const MomentumCommand* mm) const;
   ControllerParams c_;
   WheelParams w_;
   MtqParams m_;

@@ -22,6 +22,7 @@ struct Summary {
   double final_point_err = 0;        // rad
   double max_wheel_speed = 0;        // rad/s, max over wheels and time of |Omega|
   double wheel_speed_norm_6h = -1;   // rad/s, |Omega| at t = 6 h (-1 when the run is shorter)
+  double wheel_speed_norm_max_after_6h = -1;  // rad/s, the largest |Omega| from t = 6 h on (-1 when shorter)
   double wheel_speed_norm_12h = -1;  // rad/s
   double wheel_speed_norm_end = 0;   // rad/s
   double wheel_saturated_time = 0;   // s, control periods that start with a wheel within 1e-6 of its speed limit

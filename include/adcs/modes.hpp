@@ -22,6 +22,11 @@
 //   f = c tanh(Omega / Omega_s) + b Omega), so that the body feels the torque the law asked for; the limits are
 //   applied again after it. Without it the Coulomb torque (2 mN m per wheel) is a body disturbance that the
 //   proportional law holds against with an offset of about sqrt(3) c / kp (0.66 deg for the realistic wheel).
+// Momentum management (momentum_management, src/modes/momentum_management.cpp): the coils unload the software's
+//   total momentum H = J w + J_rw Omega (not only the wheels'), and first what keeps +X from being held on the Sun
+//   with the body at rest: H.s beyond c = momentum_margin J_rw Omega_max (the X wheel), |H_perp| beyond sqrt(2) c
+//   (the Y and Z wheels along their diagonal); while pointing (SUN_POINTING, ECLIPSE) the body rolls about the Sun
+//   line at up to roll_rate to put H_perp on the diagonal of the Y-Z wheels when it exceeds c.
 // Transitions: a condition must hold for its persistence (confirm for the Sun, dwell for the rate), and a mode is
 //   kept at least min_dwell before it may be left; the rate thresholds have hysteresis (enter above
 //   detumble_enter_rate, leave below detumble_exit_rate). Every transition is recorded with its time and reason.
@@ -54,6 +59,10 @@ struct ModeParams {
   double friction_ff_viscous = 0;       // N m s/rad, modes.friction_ff_viscous_Nms_rad
   double friction_ff_smoothing = 10 * 2 * 3.14159265358979323846 / 60;  // rad/s, modes.friction_ff_smoothing_rpm
   double bdot_gain = 0;                 // N m s, the B-dot gain k_w of bdot.hpp (0: its gain rule, resolved by the run)
+  bool momentum_management = false;     // modes.momentum_management: unload the total momentum, pointing's excess first
+  double momentum_margin = 0.8;         // 1, modes.momentum_margin: the share of one wheel's capacity pointing may use
+  double roll_rate = 0.1 * 3.14159265358979323846 / 180;  // rad/s, modes.roll_rate_deg_s: the roll about the Sun line (0: none)
+  Mat3 inertia = Mat3::Zero();          // kg m^2, the software's inertia (the spacecraft's: resolved by the run)
   bool friction_ff() const { return friction_ff_coulomb > 0 || friction_ff_viscous > 0; }
   void validate() const;                // ConfigError naming the key path
 };

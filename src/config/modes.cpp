@@ -24,6 +24,9 @@ void read_modes(ObjectReader& o, Scenario& sc) {
   m.friction_ff_viscous = o.number("friction_ff_viscous_Nms_rad", 0, 1, "N m s/rad in [0, 1]", 0.0);
   m.friction_ff_smoothing = units::rpm_to_rad_s(o.number("friction_ff_smoothing_rpm", 0, 1000, "RPM in (0, 1000]", 10.0, true));
   m.bdot_gain = o.number("bdot_gain_Nms", 0, 1e12, "N m s in [0, 1e12] (0: Avanzini & Giulietti's rule)", 0.0);
+  m.momentum_management = o.boolean("momentum_management", false);
+  m.momentum_margin = o.number("momentum_margin", 0, 1, "1 in (0, 1]", 0.8, true);
+  m.roll_rate = units::deg_to_rad(o.number("roll_rate_deg_s", 0, 1, "deg/s in [0, 1]", 0.1));
   o.finish();
   if (m.detumble_enter_rate <= m.detumble_exit_rate)
     throw ConfigError("modes.detumble_enter_rate_deg_s: " + show_num(units::rad_to_deg(m.detumble_enter_rate)) +

@@ -13,8 +13,8 @@ Commands detumble(Bdot& bdot, const SensorReadings& y) {
   return out;
 }
 
-Commands detumble_with_wheels(const SunPointingController& law, const SensorReadings& y) {
-  return law.track_rate(y, Vec3::Zero());  // u = -kd w on the wheels; the coils unload J_rw Omega
+Commands detumble_with_wheels(const SunPointingController& law, const SensorReadings& y, const MomentumCommand* mm) {
+  return law.track_rate(y, Vec3::Zero(), mm);  // u = -kd w on the wheels; the coils unload J_rw Omega
 }
 
 }  // namespace adcs::modes

@@ -6,13 +6,13 @@
 namespace adcs::modes {
 
 Commands eclipse(const SunPointingController& law, SunEstimate& est, const Vec3& w_mean, double dt,
-                 const SensorReadings& y) {
-  if (!est.have) return law.track_rate(y, Vec3::Zero());
+                 const SensorReadings& y, const MomentumCommand* mm) {
+  if (!est.have) return law.track_rate(y, Vec3::Zero(), mm);
   est.propagate(w_mean, dt);
   SensorReadings z = y;
   z.s_b = est.s_b;
   z.sun_valid = true;
-  return law.compute(z);
+  return law.compute(z, mm);
 }
 
 }  // namespace adcs::modes

@@ -18,14 +18,22 @@ struct SunEstimate {
   void propagate(const Vec3& w_mean, double dt);
 };
 
+/// The momentum management of modes.hpp (src/modes/momentum_management.cpp): the momentum the coils unload (the
+/// total, its excesses over what pointing can hold first) and, when `pointing`, the roll about the Sun line.
+MomentumCommand manage_momentum(const ModeParams& p, const WheelParams& w, const SensorReadings& y,
+                                const SunEstimate& est, bool pointing);
+
+// mm: the momentum management's command (null: the assignment's unloading, no roll)
 Commands detumble(Bdot& bdot, const SensorReadings& y);
-Commands detumble_with_wheels(const SunPointingController& law, const SensorReadings& y);
+Commands detumble_with_wheels(const SunPointingController& law, const SensorReadings& y,
+                              const MomentumCommand* mm = nullptr);
 /// The wheel-friction feed-forward of modes.hpp on commands `c` (the tachometer speeds y.Omega_rw), limits again.
 Commands add_friction_feedforward(Commands c, const ModeParams& p, const WheelParams& w, const SensorReadings& y);
-Commands sun_search(const SunPointingController& law, const ModeParams& p, const SensorReadings& y);
+Commands sun_search(const SunPointingController& law, const ModeParams& p, const SensorReadings& y,
+                    const MomentumCommand* mm = nullptr);
 Commands sun_pointing(const SunPointingController& law, const ModeParams& p, SunEstimate& est, double dt,
-                      const SensorReadings& y);
+                      const SensorReadings& y, const MomentumCommand* mm = nullptr);
 Commands eclipse(const SunPointingController& law, SunEstimate& est, const Vec3& w_mean, double dt,
-                 const SensorReadings& y);
+                 const SensorReadings& y, const MomentumCommand* mm = nullptr);
 
 }  // namespace adcs::modes

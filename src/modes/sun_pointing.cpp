@@ -20,11 +20,11 @@ void SunEstimate::measure(const Vec3& s_meas_b, double dt, double tau) {
 void SunEstimate::propagate(const Vec3& w_mean, double dt) { s_b = propagate_direction_b(s_b, w_mean, dt); }
 
 Commands sun_pointing(const SunPointingController& law, const ModeParams& p, SunEstimate& est, double dt,
-                      const SensorReadings& y) {
+                      const SensorReadings& y, const MomentumCommand* mm) {
   est.measure(y.s_b, dt, p.sun_filter_tau);
   SensorReadings z = y;
   z.s_b = est.s_b;
-  return law.compute(z);
+  return law.compute(z, mm);
 }
 
 }  // namespace adcs::modes

@@ -4,8 +4,9 @@
 
 namespace adcs::modes {
 
-Commands sun_search(const SunPointingController& law, const ModeParams& p, const SensorReadings& y) {
-  return law.track_rate(y, p.search_rate * p.search_axis);
+Commands sun_search(const SunPointingController& law, const ModeParams& p, const SensorReadings& y,
+                    const MomentumCommand* mm) {
+  return law.track_rate(y, p.search_rate * p.search_axis, mm);
 }
 
 }  // namespace adcs::modes

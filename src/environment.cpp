@@ -2,6 +2,7 @@
 #include "adcs/environment.hpp"
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -89,10 +90,9 @@ void Environment::orbit_and_point(double t, EnvironmentSample& env, FieldPoint& 
                            sgp4_error_message(st.error));
     env.orbit.r_i = st.r_i;
     env.orbit.v_i = st.v_i;
-    const KeplerElements osc = kepler_from_rv(st.r_i, st.v_i);  // osculating, for the anomaly columns
-    env.orbit.nu = osc.anomaly;
-    env.orbit.E = eccentric_from_true(osc.anomaly, osc.e);
-    env.orbit.M = mean_from_eccentric(env.orbit.E, osc.e);
+    // the osculating anomalies (output only): complete_anomalies, at once in at(), for output rows in a run
+    env.orbit.nu = env.orbit.E = env.orbit.M = std::numeric_limits<double>::quiet_NaN();
+    env.anomalies_pending = true;
   }
   const JulianDate jd = jd_add_seconds(jd0_, t);
   env.D_e_i = dcm_pef_from_teme(jd_to_gmst(jd));
@@ -114,7 +114,17 @@ EnvironmentSample Environment::at(double t) const {
   orbit_and_point(t, env, fp);
   const Vec3 b_n_nT = igrf_.field_ned_nT(fp.year_dec, fp.sin_lat, fp.cos_lat, fp.sin_lon, fp.cos_lon, fp.h);
   complete(t, fp, b_n_nT, env);
+  complete_anomalies(env);
   return env;
+}
+
+void complete_anomalies(EnvironmentSample& s) {
+  if (!s.anomalies_pending) return;
+  const KeplerElements osc = kepler_from_rv(s.orbit.r_i, s.orbit.v_i);  // osculating, for the anomaly columns
+  s.orbit.nu = osc.anomaly;
+  s.orbit.E = eccentric_from_true(osc.anomaly, osc.e);
+  s.orbit.M = mean_from_eccentric(s.orbit.E, osc.e);
+  s.anomalies_pending = false;
 }
 
 void Environment::at_many(const double* t, std::size_t n, EnvironmentSample* out) const {

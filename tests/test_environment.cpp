@@ -40,9 +40,12 @@ using namespace simutil;
 namespace {
 const std::string src = SUNSIM_SOURCE_DIR;
 double angle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
-bool same_bits(const EnvironmentSample& a, const EnvironmentSample& b) {
+// the stream's sample a (its SGP4 anomalies completed as a run completes them for an output row) against b
+bool same_bits(EnvironmentSample a, const EnvironmentSample& b) {
+  complete_anomalies(a);
   return a.orbit.r_i == b.orbit.r_i && a.orbit.v_i == b.orbit.v_i && a.b_i == b.b_i && a.s_i == b.s_i &&
-         a.sun_fraction == b.sun_fraction && a.density == b.density && a.D_e_i == b.D_e_i;
+         a.sun_fraction == b.sun_fraction && a.density == b.density && a.D_e_i == b.D_e_i &&
+         a.orbit.nu == b.orbit.nu && a.orbit.E == b.orbit.E && a.orbit.M == b.orbit.M && !a.anomalies_pending;
 }
 }  // namespace
 

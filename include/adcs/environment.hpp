@@ -36,7 +36,13 @@ struct EnvironmentSample {
   double sun_distance = 0;    // m, the distance along s_i
   double sun_fraction = 1;    // shadow function at the satellite
   double density = 0;         // kg/m^3, atmospheric density at the satellite (0 unless asked for)
+  bool anomalies_pending = false;  // SGP4 in a batch (at_many): orbit.nu, E, M not computed yet (NaN); they are
+                                   //   output-only, so the run fills them for its output rows alone
 };
+
+/// Fills a sample's osculating anomalies (orbit.nu, E, M from r_i, v_i: RV2COE) when they are pending; the
+/// same arithmetic as Environment::at, so the values are bit for bit those of at().
+void complete_anomalies(EnvironmentSample& s);
 
 /// What the environment is made of (SI; the config reader fills it).
 struct EnvironmentSettings {

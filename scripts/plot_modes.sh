@@ -26,8 +26,10 @@
 #   t exactly when some direction u has u.H_0 - h_R(u) > h_F(u); for the ball |H| <= r, h_F = r |u|; for pointing,
 #   h_F = c (|u.s| + sqrt 2 |u_perp|). The least r and c that can be reached are the maxima of u.H_0 - h_R(u) over
 #   u, and of that over |u.s| + sqrt 2 |u_perp|: here over 800 directions (a Fibonacci sphere; a maximum over fewer
-#   directions is still a lower bound), every 10 s to 40 000 s, the disturbance torques left out (the run's own add
-#   about 1 N m s along the Sun in 6 h).
+#   directions is still a lower bound), every 10 s to 40 000 s (the times are good to 10 s). Coil torques only,
+#   and again with the gravity-gradient torque helping at its largest, |tau_gg| <= 1.5 mu / r^3 (J_max - J_min),
+#   in any direction (int of it added to h_R for every u: a looser bound, still valid for any attitude history;
+#   the other disturbances are 100 times smaller here).
 # Every row is used for the timeline and the bound; the time series are decimated to at most 20 000 rows.
 set -euo pipefail
 prog=plot_modes.sh
@@ -39,7 +41,7 @@ header=$(grep -m 1 -v '^#' "$csv" | tr -d '\r')
 need=(t_s mode sun_fraction sun_valid w_b_bi_x_rad_s w_b_bi_y_rad_s w_b_bi_z_rad_s meas_w_b_bi_x_rad_s
       meas_w_b_bi_y_rad_s meas_w_b_bi_z_rad_s s_b_x s_b_y s_b_z meas_s_b_x meas_s_b_y meas_s_b_z b_b_x_nT b_b_y_nT
       b_b_z_nT meas_b_b_x_nT meas_b_b_y_nT meas_b_b_z_nT b_norm_nT Omega_rw_x_rpm Omega_rw_y_rpm Omega_rw_z_rpm
-      q_b_i_w q_b_i_x q_b_i_y q_b_i_z s_i_x s_i_y s_i_z)
+      q_b_i_w q_b_i_x q_b_i_y q_b_i_z s_i_x s_i_y s_i_z r_i_x_m r_i_y_m r_i_z_m)
 for c in "${need[@]}"; do
   grep -q "\(^\|,\)$c\(,\|$\)" <<<"$header" || { echo "$prog: error: $csv: missing column \"$c\"" >&2; exit 1; }
 done
@@ -54,13 +56,24 @@ jrw=$(num rotor_inertia_kg_m2); wmax=$(num max_speed_rpm); mmax=$(num max_dipole
 [ "$(wc -w <<<"$J")" -eq 9 ] && [ -n "$jrw" ] && [ -n "$wmax" ] && [ -n "$mmax" ] ||
   { echo "$prog: error: $cfg: no spacecraft.inertia_kg_m2, wheels.rotor_inertia_kg_m2, max_speed_rpm or max_dipole_Am2" >&2; exit 1; }
 off=${off:-0}
+marg=$(num momentum_margin); marg=${marg:-0.8}
 fig="$out/figures/$name"; mkdir -p "$fig"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/sunsim-modes.XXXXXX"); trap 'rm -rf "$tmp"' EXIT
 rows=$(grep -c -v '^#' "$csv"); dec=$(( (rows + 19999) / 20000 ))
 # one pass: series.dat (decimated), modes.dat (mode intervals), ecl.dat (shadow intervals), bound.dat (decimated)
-awk -F, -v dec="$dec" -v J="$J" -v jrw="$jrw" -v wmax="$wmax" -v mmax="$mmax" -v off="$off" -v d="$tmp" '
+awk -F, -v dec="$dec" -v J="$J" -v jrw="$jrw" -v wmax="$wmax" -v mmax="$mmax" -v off="$off" -v marg="$marg" -v d="$tmp" '
   /^#/ { next }
   !h { h = 1; for (i = 1; i <= NF; ++i) c[$i] = i; split(J, j, " "); pi = atan2(0, -1)
+       # the spread of the principal moments, J_max - J_min (symmetric 3x3, the trigonometric closed form)
+       p1 = j[2] ^ 2 + j[3] ^ 2 + j[6] ^ 2; qj = (j[1] + j[5] + j[9]) / 3
+       p2 = (j[1] - qj) ^ 2 + (j[5] - qj) ^ 2 + (j[9] - qj) ^ 2 + 2 * p1; pj = sqrt(p2 / 6)
+       if (pj > 0) {
+         b11 = (j[1] - qj) / pj; b22 = (j[5] - qj) / pj; b33 = (j[9] - qj) / pj; b12 = j[2] / pj; b13 = j[3] / pj; b23 = j[6] / pj
+         rj = (b11 * (b22 * b33 - b23 * b23) - b12 * (b12 * b33 - b23 * b13) + b13 * (b12 * b23 - b22 * b13)) / 2
+         if (rj < -1) rj = -1; if (rj > 1) rj = 1
+         phj = atan2(sqrt(1 - rj * rj), rj) / 3
+         dj = 2 * pj * cos(phj) - 2 * pj * cos(phj + 2 * pi / 3)
+       } else dj = 0
        meff = mmax * (1 - off); rpm = pi / 30; tr = tg = -1; tdet = tarc = tarc_end = ths = -1; nh = 0; ns = 0; next }
   { t = $c["t_s"]; m = $c["mode"] + 0; lit = ($c["sun_fraction"] >= 1)
     wx = $c["w_b_bi_x_rad_s"]; wy = $c["w_b_bi_y_rad_s"]; wz = $c["w_b_bi_z_rad_s"]
@@ -96,6 +109,7 @@ awk -F, -v dec="$dec" -v J="$J" -v jrw="$jrw" -v wmax="$wmax" -v mmax="$mmax" -v
       if (ns == 0) { H0x = d00 * hx + d10 * hy + d20 * hz; H0y = d01 * hx + d11 * hy + d21 * hz; H0z = d02 * hx + d12 * hy + d22 * hz }
       st[ns] = t; sbx[ns] = d00 * bx + d10 * by + d20 * bz; sby[ns] = d01 * bx + d11 * by + d21 * bz; sbz[ns] = d02 * bx + d12 * by + d22 * bz
       ssx[ns] = $c["s_i_x"]; ssy[ns] = $c["s_i_y"]; ssz[ns] = $c["s_i_z"]
+      rr = sqrt($c["r_i_x_m"] ^ 2 + $c["r_i_y_m"] ^ 2 + $c["r_i_z_m"] ^ 2); sgg[ns] = 1.5 * 3.986004418e14 / (rr * rr * rr) * dj
       sh = (hs < 0 ? -hs : hs); if (hp / sqrt(2) > sh) sh = hp / sqrt(2); share[ns] = sh / (jrw * wmax * pi / 30); ns++
     }
     thr = 0.2 * jrw * wmax * pi / 30   # N m s: 20 % of one wheel (the wheel-speed norm at 20 % of the limit)
@@ -122,9 +136,10 @@ awk -F, -v dec="$dec" -v J="$J" -v jrw="$jrw" -v wmax="$wmax" -v mmax="$mmax" -v
         nu = 800; cap = jrw * wmax * pi / 30; rho0 = sqrt(3) * meff
         for (k = 0; k < nu; k++) { uz[k] = 1 - (2 * k + 1) / nu; r = sqrt(1 - uz[k] * uz[k]); ph = k * pi * (3 - sqrt(5))
           ux[k] = r * cos(ph); uy[k] = r * sin(ph); a0[k] = ux[k] * H0x + uy[k] * H0y + uz[k] * H0z; cu[k] = 0 }
-        tc1 = tc9 = tr1 = tq1 = tq9 = -1
+        tc1 = tc9 = tcm = tr1 = tq1 = tq9 = -1; gc1 = gc9 = gcm = gr1 = -1; G = 0
         for (jj = 0; jj < ns; jj++) {
-          amax = 0; cmax = 0
+          amax = 0; cmax = 0; gamax = 0; gcmax = 0
+          if (jj > 0) G += 0.5 * (sgg[jj - 1] + sgg[jj]) * (st[jj] - st[jj - 1])
           for (k = 0; k < nu; k++) {
             ex = sby[jj] * uz[k] - sbz[jj] * uy[k]; ey = sbz[jj] * ux[k] - sbx[jj] * uz[k]; ez = sbx[jj] * uy[k] - sby[jj] * ux[k]
             cr = rho0 * sqrt(ex * ex + ey * ey + ez * ez)
@@ -134,14 +149,19 @@ awk -F, -v dec="$dec" -v J="$J" -v jrw="$jrw" -v wmax="$wmax" -v mmax="$mmax" -v
             us = ux[k] * ssx[jj] + uy[k] * ssy[jj] + uz[k] * ssz[jj]; us2 = 1 - us * us
             den = (us < 0 ? -us : us) + sqrt(2) * sqrt(us2 > 0 ? us2 : 0)
             if (a / den > cmax) cmax = a / den
+            if (a - G > gamax) gamax = a - G; if ((a - G) / den > gcmax) gcmax = (a - G) / den
           }
-          print st[jj] / 3600, cmax / cap, share[jj], amax > d "/pbound.dat"
+          print st[jj] / 3600, cmax / cap, share[jj], amax, gcmax / cap, gamax > d "/pbound.dat"
           if (tc1 < 0 && cmax <= cap) tc1 = st[jj]; if (tc9 < 0 && cmax <= 0.9 * cap) tc9 = st[jj]
-          if (tr1 < 0 && amax <= thr) tr1 = st[jj]
+          if (tcm < 0 && cmax <= marg * cap) tcm = st[jj]; if (tr1 < 0 && amax <= thr) tr1 = st[jj]
+          if (gc1 < 0 && gcmax <= cap) gc1 = st[jj]; if (gc9 < 0 && gcmax <= 0.9 * cap) gc9 = st[jj]
+          if (gcm < 0 && gcmax <= marg * cap) gcm = st[jj]; if (gr1 < 0 && gamax <= thr) gr1 = st[jj]
           if (tq1 < 0 && jj > 0 && share[jj] <= 1) tq1 = st[jj]; if (tq9 < 0 && jj > 0 && share[jj] <= 0.9) tq9 = st[jj]
         }
-        printf "%s: any coil law (field geometry, best attitude): |H| below %.3g N m s at the earliest at %.0f s; Sun pointing holdable with the body at rest at the earliest at %.0f s (wheels to their limit), %.0f s (to 90 %%); this run: %.0f s, %.0f s (-1: not by 40 000 s)\n", \
-          FILENAME, thr, tr1, tc1, tc9, tq1, tq9 > "/dev/stderr"
+        printf "%s: any coil law (field geometry, best attitude, coil torques only): |H| below %.3g N m s at the earliest at %.0f s; Sun pointing holdable with the body at rest at the earliest at %.0f s (wheels to their limit), %.0f s (to 90 %%), %.0f s (to the momentum margin %.2f); this run: %.0f s, %.0f s (-1: not by 40 000 s)\n", \
+          FILENAME, thr, tr1, tc1, tc9, tcm, marg, tq1, tq9 > "/dev/stderr"
+        printf "%s: the same with the gravity-gradient torque helping at its largest, 1.5 mu / r^3 (J_max - J_min) = %.3g N m in any direction at every instant (an upper bound on what any attitude could draw from it): %.0f s; %.0f s, %.0f s, %.0f s\n", \
+          FILENAME, sgg[0], gr1, gc1, gc9, gcm > "/dev/stderr"
         printf "hw1 = %.10g\nhw3 = %.10g\nmeff = %.10g\n", jrw * wmax * pi / 30, sqrt(3) * jrw * wmax * pi / 30, meff > d "/vars.gp"
         printf "%s: |H| below 20 %% of one wheel (%.3g N m s): the run at %.0f s, the best case along its H at %.0f s (-1: never)\n", \
           FILENAME, thr, tr, tg > "/dev/stderr"
@@ -191,6 +211,7 @@ set title sprintf("$name: total angular momentum against what the coils can remo
 set xrange [0:*]; set yrange [0:*]; set ylabel "|H| [N m s]"; set key top right
 plot "$tmp/bound.dat" using 1:2 with lines lw 2 lc rgb "black" title "|H| of the run", \
      "$tmp/pbound.dat" using 1:4 with lines lw 2 dt 2 lc rgb "red" title "any coil law from H_0: max_u (u.H_0 - int sqrt(3) m_{eff} |b x u| dt)", \
+     "" using 1:6 with lines lw 1.5 dt 3 lc rgb "#CC79A7" title "the same with the gravity gradient helping at its largest", \
      "$tmp/bound.dat" using 1:3 with lines lw 2 dt 4 lc rgb "#E69F00" title "best case along this run's H: |H_0| - int sqrt(3) m_{eff} |b x H/|H|| dt", \
      0.2 * $wmax * pi / 30 * $jrw with lines lw 1 dt 2 lc rgb "#009E73" title "20 % of one wheel's limit", \
      hw3 with lines lw 1.5 lc rgb "#0072B2" title "three wheels, along the diagonal", \
@@ -201,6 +222,8 @@ set xrange [0:12]; set yrange [0:2.5]; set ylabel "max(|H.s|, |H_perp|/sqrt 2) /
 plot "$tmp/ecl.dat" using (\$1/3600):(1.25):(\$1/3600):(\$2/3600):(0):(2.5) with boxxyerror fc rgb "#dddddd" fs solid 1.0 noborder notitle, \
      "$tmp/pbound.dat" using 1:3 with lines lw 2 lc rgb "black" title "this run", \
      "" using 1:2 with lines lw 2 dt 2 lc rgb "red" title "the least any coil law could leave (from H_0, best attitude)", \
+     "" using 1:5 with lines lw 1.5 dt 3 lc rgb "#CC79A7" title "the same with the gravity gradient helping at its largest", \
+     $marg with lines lw 1 dt 4 lc rgb "#009E73" title sprintf("the software's momentum margin %.2f", $marg), \
      1 with lines lw 1.5 lc rgb "#0072B2" title "the wheels' limit", 0.9 with lines lw 1 dt 3 lc rgb "#0072B2" title "90 %"
 GP
 done

@@ -227,7 +227,7 @@ TEST_CASE("realistic4000 meets the issue's table where the hardware allows it (2
   CHECK(s.max_wheel_speed <= sc.wheels.Omega_max * (1 + 1e-9));
   CHECK(s.max_wheel_torque <= sc.wheels.tau_max * (1 + 1e-12));
   CHECK(s.max_dipole <= sc.mtq.m_max);
-  // the 20 % of the issue from 6 h on: 584 RPM at most (README; 11 of 12 seeds meet it, within 5 % of the floor)
+  // the 20 % of the issue from 6 h on (README: 12 of 12 seeds meet it, by 224-461 s; no coil law could before 5.35 h)
   CHECK(s.wheel_speed_norm_max_after_6h >= 0);
   CHECK(s.wheel_speed_norm_max_after_6h < 0.2 * sc.wheels.Omega_max);
   CHECK(s.eclipses >= 14);

@@ -255,6 +255,8 @@ TEST_CASE("plot_modes.sh draws the modes figures of a realistic run and sunsim r
   const auto p = run_shell(q(plot) + " " + q(dir) + " realistic4000", dir);
   INFO("plot_modes.sh stderr:\n" << p.err);
   REQUIRE(p.status == 0);
+  CHECK(p.err.find("any coil law (field geometry, best attitude, coil torques only)") != std::string::npos);
+  CHECK(p.err.find("the same with the gravity-gradient torque helping at its largest") != std::string::npos);
   for (const char* f : {"fig19_modes", "fig20_sensors", "fig21_momentum_bound", "fig22_pointing_bound"}) {
     const std::string base = dir + "/figures/realistic4000/" + f;
     INFO(base);

@@ -68,8 +68,8 @@ void modes_section(std::ostringstream& md, const std::string& name, const json& 
   md << "| mode changes | " << num(get(summary, "mode_changes"), "%.0f") << " | | |\n\n";
   md << "Fig. 19 shows the mode timeline with the eclipses shaded, the body rate and the wheel-speed norm; fig. 20 "
         "what the flight software measured against the truth; fig. 21 the total angular momentum against the "
-        "best the coils can do (every coil saturated and perpendicular to the field) and against what the wheels "
-        "can hold: the body can point at the Sun at rest only once |H| is within the wheels' reach. Fig. 22 shows "
+        "least any coil law could leave from the same initial momentum (every coil saturated, the best attitude, "
+        "the field's geometry: the reachable set's support function) and against what the wheels can hold: the body can point at the Sun at rest only once |H| is within the wheels' reach. Fig. 22 shows "
         "the share of each wheel that holding +X on the Sun at rest needs, max(|H·ŝ|, |H⊥|/√2) / (J_rw Ω_max), "
         "against the least that any coil law and attitude history could have left from the same initial momentum "
         "(the reachable set's support function, `scripts/plot_modes.sh`): below 1 pointing is possible, and the "

@@ -5,7 +5,8 @@
 # 3 deg/s tumble), in parallel, then makes the figures and the reports (report.md, and report.html: the interactive one).
 # Everything lands in out/ (or OUTDIR, relative to the current folder; the reports name it as given).
 # Usage: ./run.sh [--campaigns] [OUTDIR]
-#   --campaigns  also runs configs/campaign_acq4000.json (1000 24-h cases) and configs/sweep_gains.json (128),
+#   --campaigns  also runs configs/campaign_acq4000.json (1000 24-h cases), configs/sweep_gains.json (128) and
+#                configs/campaign_realistic_seeds.json (realistic4000 over 12 seeds),
 #                on every core (the README's "Campaigns" gives their wall time), into OUTDIR, draws their
 #                figures (scripts/plot_campaign.sh) and adds their section to report.md (--campaign)
 set -euo pipefail
@@ -32,13 +33,14 @@ for p in "${pids[@]}"; do wait "$p" || status=$?; done
 [ "$status" -eq 0 ] || { echo "run.sh: a simulation failed (exit $status)" >&2; exit "$status"; }
 report_campaigns=()
 if [ "$campaigns" = 1 ]; then
-  for c in campaign_acq4000 sweep_gains; do
+  for c in campaign_acq4000 sweep_gains campaign_realistic_seeds; do
     "$sunsim" campaign --config "$root/configs/$c.json" --output-dir "$out"
   done
   "$root/scripts/plot_campaign.sh" "$out" campaign_acq4000 3600
   "$root/scripts/plot_campaign.sh" "$out" sweep_gains 3600 controller.kp_Nm_rad controller.max_rate_rad_s \
     wheels.max_speed_rpm
-  report_campaigns=(--campaign campaign_acq4000,sweep_gains)
+  "$root/scripts/plot_campaign.sh" "$out" campaign_realistic_seeds 9928  # the first sunlit arc's end
+  report_campaigns=(--campaign campaign_acq4000,sweep_gains,campaign_realistic_seeds)
 fi
 if [ -x "$root/scripts/plot.sh" ]; then
   "$root/scripts/plot.sh" "$out" case4000 case6000 case4000_env realistic4000

@@ -192,6 +192,7 @@ RunConfig parse_run_config(const std::string& text, const std::string& origin,
     const double rate = top.number("control_rate_hz", 0.1, 1000, "Hz in [0.1, 1000]", 10.0);
     sc.control_dt = 1.0 / rate;
     sc.output_dt = top.number("output_interval_s", 0, 86400, "seconds in (0, 86400], a whole multiple of the control period", 1.0, true);
+    sc.env_interval = top.number("environment_interval_s", 0, 10, "seconds in [0, 10], 0 or a whole multiple of the control period that divides duration_s", 0.0);
     rc.output_dir = top.string("output_dir", std::string("out"));
     if (rc.output_dir.empty()) ObjectReader::fail("output_dir", json(""), "must name a folder (default \"out\")");
 
@@ -308,6 +309,13 @@ RunConfig parse_run_config(const std::string& text, const std::string& origin,
     throw ConfigError(origin + ": output_interval_s: " + show_num(sc.output_dt) +
                       " is not allowed; must be a whole multiple (>= 1) of the control period " +
                       show_num(sc.control_dt) + " s (1 / control_rate_hz)");
+  if (sc.env_interval > 0) {
+    const double r = sc.env_interval / sc.control_dt, q = sc.duration / sc.env_interval;
+    if (std::fabs(r - std::round(r)) > 1e-6 || r < 1 - 1e-9 || std::fabs(q - std::round(q)) > 1e-6)
+      throw ConfigError(origin + ": environment_interval_s: " + show_num(sc.env_interval) +
+                        " is not allowed; must be 0 or a whole multiple (>= 1) of the control period " +
+                        show_num(sc.control_dt) + " s that divides duration_s " + show_num(sc.duration) + " s");
+  }
   const double steps = sc.duration / sc.control_dt;
   if (steps < 1 - 1e-9)
     throw ConfigError(origin + ": duration_s: " + show_num(sc.duration) +

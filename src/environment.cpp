@@ -1,6 +1,7 @@
 // environment.cpp — the environment's sources and the stream computed ahead (see environment.hpp).
 #include "adcs/environment.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -182,8 +183,23 @@ long EnvironmentStream::block_start(long b) {
   return start + b * block;
 }
 
-EnvironmentStream::EnvironmentStream(const Environment& env, double dt, long n, bool ahead)
-    : env_(env), dt_(dt), n_(n), ahead_(ahead) {
+double Environment::shadow(const Vec3& r_i, const Vec3& s_i, double sun_distance) const {
+  if (s_.eclipse_model == EclipseModel::none) return 1.0;
+  // complete()'s r_sun_i: from the Earth with the fixed Sun, from the satellite with a moving one
+  const Vec3 r_sun_i = s_.sun_model == SunModel::fixed_at_epoch ? Vec3(s_i * sun_distance) : Vec3(r_i + s_i * sun_distance);
+  return shadow_function(s_.eclipse_model, r_i, r_sun_i);
+}
+
+EnvironmentStream::EnvironmentStream(const Environment& env, double dt, long n, bool ahead, long every)
+    : env_(env), dt_(dt), n_(n), ahead_(ahead), every_(std::max(1L, every)) {
+  if (every_ > 1 && n_ % every_ != 0)
+    throw ConfigError("environment_interval_s: the run's " + std::to_string(n_) + " control periods are not a whole "
+                      "number of intervals of " + std::to_string(every_) + " periods");
+  if (every_ > 1) {  // the four-node weights at every offset from a stencil's first node (0 .. 3 intervals)
+    weights_.resize(static_cast<std::size_t>(3 * every_));
+    for (long o = 0; o < 3 * every_; ++o)
+      lagrange_weights(static_cast<double>(o) / static_cast<double>(every_), 4, weights_[static_cast<std::size_t>(o)].data());
+  }
   cur_ = compute(0);
   if (ahead_ && n_ >= block_start(1)) next_ = std::async(std::launch::async, &EnvironmentStream::compute, this, 1);
 }
@@ -210,11 +226,70 @@ const EnvironmentSample& EnvironmentStream::at(long k) {
 
 std::vector<EnvironmentSample> EnvironmentStream::compute(long b) const {
   const long k0 = block_start(b), k1 = std::min(n_ + 1, block_start(b + 1));
+  if (every_ > 1) return interpolate(k0, k1);
   const std::size_t n = static_cast<std::size_t>(std::max(0L, k1 - k0));
   std::vector<double> t(n);
   for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<double>(k0 + static_cast<long>(i)) * dt_;
   std::vector<EnvironmentSample> out(n);
   env_.at_many(t.data(), n, out.data());
+  return out;
+}
+
+void EnvironmentStream::lagrange_weights(double x, long nodes, double* w) {
+  for (long a = 0; a < nodes; ++a) {
+    double p = 1;
+    for (long c = 0; c < nodes; ++c)
+      if (c != a) p *= (x - static_cast<double>(c)) / static_cast<double>(a - c);
+    w[a] = p;
+  }
+}
+
+std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) const {
+  const std::size_t n = static_cast<std::size_t>(std::max(0L, k1 - k0));
+  std::vector<EnvironmentSample> out(n);
+  if (n == 0) return out;
+  // the exact samples (knots j: sample j every_) whose four-point stencils cover [k0, k1)
+  const long last = n_ / every_;  // the last knot: sample n_
+  auto stencil = [&](long k) { return std::clamp(k / every_ - 1, 0L, std::max(0L, last - 3)); };
+  const long j0 = stencil(k0), j1 = std::min(last, stencil(k1 - 1) + 3);
+  std::vector<double> tk(static_cast<std::size_t>(j1 - j0 + 1));
+  for (std::size_t i = 0; i < tk.size(); ++i) tk[i] = static_cast<double>((j0 + static_cast<long>(i)) * every_) * dt_;
+  std::vector<EnvironmentSample> knots(tk.size());
+  env_.at_many(tk.data(), tk.size(), knots.data());
+  for (std::size_t i = 0; i < n; ++i) {
+    const long k = k0 + static_cast<long>(i);
+    if (k % every_ == 0) {  // a knot: exact
+      out[i] = knots[static_cast<std::size_t>(k / every_ - j0)];
+      continue;
+    }
+    const long s0 = stencil(k);
+    const EnvironmentSample* e = &knots[static_cast<std::size_t>(s0 - j0)];
+    const long nodes = std::min(4L, last - s0 + 1);  // 4, or fewer for a run shorter than three intervals
+    double wl[4];
+    const double* w = wl;
+    if (nodes == 4) {
+      w = weights_[static_cast<std::size_t>(k - s0 * every_)].data();
+    } else {
+      lagrange_weights(static_cast<double>(k - s0 * every_) / static_cast<double>(every_), nodes, wl);
+    }
+    EnvironmentSample& o = out[i];
+    o.orbit.r_i = o.orbit.v_i = o.b_i = o.s_i = Vec3::Zero();
+    o.D_e_i.setZero();
+    o.sun_distance = o.density = 0;
+    for (long a = 0; a < nodes; ++a) {
+      o.orbit.r_i += w[a] * e[a].orbit.r_i;
+      o.orbit.v_i += w[a] * e[a].orbit.v_i;
+      o.b_i += w[a] * e[a].b_i;
+      o.s_i += w[a] * e[a].s_i;
+      o.D_e_i += w[a] * e[a].D_e_i;
+      o.sun_distance += w[a] * e[a].sun_distance;
+      o.density += w[a] * e[a].density;
+    }
+    o.s_i.normalize();
+    o.orbit.nu = o.orbit.E = o.orbit.M = std::numeric_limits<double>::quiet_NaN();
+    o.anomalies_pending = true;
+    o.sun_fraction = env_.shadow(o.orbit.r_i, o.s_i, o.sun_distance);
+  }
   return out;
 }
 

@@ -217,7 +217,8 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
   const long out_every = std::lround(sc.output_dt / sc.control_dt);
   const long progress_every = std::max(1L, n_steps / 200);
   const double rate = 1.0 / sc.control_dt;  // t = k / rate: 2477.6 rather than 24776 * 0.1 = 2477.6000000000004
-  EnvironmentStream env_stream(environment, sc.control_dt, n_steps, opt.environment_ahead);
+  const long env_every = sc.env_interval > 0 ? std::lround(sc.env_interval / sc.control_dt) : 1;
+  EnvironmentStream env_stream(environment, sc.control_dt, n_steps, opt.environment_ahead, env_every);
   RunMetrics metrics(sc.control_dt, sc.wheels.Omega_max, env_stream.at(0).s_i);
 
   for (long k = 0;; ++k) {

@@ -542,6 +542,9 @@ TEST_CASE("campaign CLI: bad campaign files are refused with the key path, nothi
       {{{"criteria", {{"fast", {{"t_acq_1deg_s", {"<<", 1}}}}}}}, "criteria.fast.t_acq_1deg_s"},
       {{{"casess", 3}}, "casess: unknown key; did you mean \"cases\"?"},
       {{{"seed", -1}}, "seed: -1"},
+      {{{"set", {{"name", "x"}}}}, "set.name: \"x\" is not allowed; \"name\" cannot be set"},
+      {{{"set", {{"orbit.mean_anomaly_deg", 10}}}}, "dispersions.orbit.mean_anomaly_deg: also set (set.orbit.mean_anomaly_deg)"},
+      {{{"set", {{"environment_interval_s", 0.15}}}}, "environment_interval_s: 0.15 is not allowed"},
   };
   int i = 0;
   for (const auto& [patch, want] : bad) {
@@ -569,6 +572,11 @@ TEST_CASE("campaign CLI: the Slurm script and the shipped campaign files", "[cam
   CHECK(r.out.find("--merge") != std::string::npos);
   const Campaign acq = load_campaign(src + "/configs/campaign_acq4000.json", data_dir);
   CHECK(acq.cases == 1000);
+  // its "set": the interpolated environment, first among every case's overrides and in the resolved base
+  REQUIRE(acq.set == std::vector<std::string>{"environment_interval_s=1"});
+  CHECK(case_spec(acq, 7).overrides.front() == "environment_interval_s=1");
+  CHECK(case_config(acq, case_spec(acq, 7)).scenario.env_interval == 1.0);
+  CHECK(acq.base.scenario.env_interval == 1.0);
   const Campaign sw = load_campaign(src + "/configs/sweep_gains.json", data_dir);
   CHECK(sw.cases == 128);
   // the grid: the last key (wheels.max_speed_rpm) varies fastest

@@ -12,6 +12,10 @@
 //    the shipped case4000_env TLE reproduces case4000's two-body state at the epoch within 10 m and 0.01 m/s
 //    (the fit's 1 mm, then the TLE text's digits: 7.8 m, 0.008 m/s, see `sunsim tle`).
 // 6. eclipse.model: sun_fraction is shadow_function(model, r_i, r_sun_i) with the Sun's position from the Earth.
+// 8. environment_interval_s (the interpolated stream): over a whole 24-h run, every control sample against
+//    Environment::at at its instant; the knots exactly, the field within the issue's 1e-3 nT (the cubic's
+//    remainder, (3/128) h^4 max|b^(4)|, is ~1e-5 nT for the field's ~70-s time scale along the orbit), the
+//    others as stated beside each check; and the run's summary of case4000 at the README's precision.
 // 7. An SGP4 error during a run stops it: a decaying debris TLE of the official verification set (28872, which
 //    fails with error 6 at ~55 min, tests/data/sgp4/tcppver.out) run from its epoch: exit 5 naming the time and
 //    the reason, and no output written.
@@ -163,4 +167,57 @@ TEST_CASE("an SGP4 error during a run stops it with exit 5, the time and the rea
   std::remove(cfg.c_str());
   ::rmdir((d + "/out").c_str());
   ::rmdir(d.c_str());
+}
+
+TEST_CASE("the interpolated environment stream is within its stated error over a 24-h run", "[environment]") {
+  struct Err {
+    double b = 0, r = 0, v = 0, s = 0, nu = 0, D = 0, rho = 0;
+  };
+  for (const char* name : {"case4000", "case4000_env"}) {
+    const Scenario sc = scenario(name, {"duration_s=86400"});
+    const Environment env(environment_settings(sc), igrf());
+    const long n = std::lround(sc.duration / sc.control_dt), every = 10;  // knots 1 s apart
+    EnvironmentStream stream(env, sc.control_dt, n, true, every);
+    Err e;
+    long knots_exact = 0;
+    for (long k = 0; k <= n; ++k) {
+      const EnvironmentSample& a = stream.at(k);
+      const EnvironmentSample x = env.at(static_cast<double>(k) * sc.control_dt);
+      if (k % every == 0) {
+        knots_exact += same_bits(a, x);
+        continue;
+      }
+      e.b = std::max(e.b, (a.b_i - x.b_i).norm() / units::nT);
+      e.r = std::max(e.r, (a.orbit.r_i - x.orbit.r_i).norm());
+      e.v = std::max(e.v, (a.orbit.v_i - x.orbit.v_i).norm());
+      e.s = std::max(e.s, angle(a.s_i, x.s_i));
+      e.nu = std::max(e.nu, std::fabs(a.sun_fraction - x.sun_fraction));
+      e.D = std::max(e.D, (a.D_e_i - x.D_e_i).cwiseAbs().maxCoeff());
+      e.rho = std::max(e.rho, x.density > 0 ? std::fabs(a.density - x.density) / x.density : 0.0);
+    }
+    WARN(name << ", 24 h, knots 1 s apart: largest error of the interpolated samples: field " << e.b << " nT, position "
+              << e.r << " m, velocity " << e.v << " m/s, Sun " << e.s << " rad, shadow " << e.nu << ", D_e_i " << e.D
+              << ", density " << e.rho << " (relative)");
+    CHECK(knots_exact == n / every + 1);
+    CHECK(e.b <= 1e-3);   // nT: the issue's bound for an interpolated field
+    // the README's numbers (3.2e-7 nT; 3.7e-7 m two-body, 6.7e-6 m SGP4; ...) with a factor of 10-30 for margin
+    CHECK(e.b < 1e-5);    // nT
+    CHECK(e.r < 1e-4);    // m
+    CHECK(e.v < 1e-7);    // m/s
+    CHECK(e.s < 1e-12);   // rad
+    CHECK(e.nu < 1e-6);   // the shadow function at the interpolated position (penumbra slope ~0.1/s)
+    CHECK(e.D < 1e-10);   // GMST's own rounding (the ulp of its ~3e6-degree argument), which the cubic smooths
+    CHECK(e.rho < 1e-11); // relative
+  }
+  // a run's summary: case4000's metrics at the precision the README prints them (0.1 s, 1e-4 deg, 0.1 RPM)
+  NullSink sink;
+  const Summary exact = run_simulation(scenario("case4000", {}), igrf(), sink);
+  const Summary interp = run_simulation(scenario("case4000", {"environment_interval_s=1"}), igrf(), sink);
+  CHECK(interp.t_acq_1deg == exact.t_acq_1deg);
+  CHECK(interp.t_acq_0p1deg == exact.t_acq_0p1deg);
+  CHECK(std::fabs(interp.max_point_err_after_acq - exact.max_point_err_after_acq) < units::deg_to_rad(1e-6));
+  CHECK(std::fabs(interp.wheel_speed_norm_6h - exact.wheel_speed_norm_6h) < units::rpm_to_rad_s(1e-6));
+  // a bad interval is refused with its key path
+  CHECK_THROWS_WITH(scenario("case4000", {"environment_interval_s=0.15"}), Catch::Contains("environment_interval_s"));
+  CHECK_THROWS_WITH(scenario("case4000", {"environment_interval_s=7"}), Catch::Contains("divides duration_s"));
 }

@@ -54,6 +54,7 @@ struct Campaign {
   std::uint64_t seed = 0;
   long cases = 0;  // total
   long repeat = 1;
+  std::vector<std::string> set;         // "key.path=<JSON>": the base's fixed overrides (key "set"), sorted by key
   std::vector<Dispersion> dispersions;  // sorted by key
   std::vector<SweepAxis> sweep;         // sorted by key
   std::vector<Criterion> criteria;      // in name order

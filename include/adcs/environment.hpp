@@ -9,6 +9,7 @@
 //   Nothing here depends on the attitude, so the values at k are those of Environment::at(k * dt), bit for bit,
 //   whichever thread computes them.
 #pragma once
+#include <array>
 #include <future>
 #include <memory>
 #include <string>
@@ -72,6 +73,9 @@ class Environment {
   /// first, then the field, then the rest. Throws as at() does, for the first t that fails.
   void at_many(const double* t, std::size_t n, EnvironmentSample* out) const;
   const EnvironmentSettings& settings() const { return s_; }
+  /// The shadow function at r_i (m) with the Sun along s_i at sun_distance (m), as at() computes it (1 without
+  /// an eclipse model): for the stream's interpolated samples.
+  double shadow(const Vec3& r_i, const Vec3& s_i, double sun_distance) const;
   /// SGP4: seconds from the TLE's epoch to the run's (tsince = tle_offset() + t); 0 for two-body.
   double tle_offset() const;
 
@@ -101,17 +105,26 @@ class EnvironmentStream {
   static constexpr long first_block = 256;
   /// The first sample of block b: 0, 256, 768, 1792, 3840, then 4096 apart.
   static long block_start(long b);
-  EnvironmentStream(const Environment& env, double dt, long n, bool ahead = true);
+  /// every > 1: only every `every`-th sample is exact (at_many); the ones between are interpolated: a cubic
+  /// through the four nearest exact samples (Lagrange; at the ends the four first or last) for the position,
+  /// velocity, field, Sun direction and distance, density and D_e_i, and the shadow function evaluated exactly
+  /// at the interpolated position and Sun; their anomalies are left pending (complete_anomalies). n must then be
+  /// a whole multiple of `every`.
+  EnvironmentStream(const Environment& env, double dt, long n, bool ahead = true, long every = 1);
   ~EnvironmentStream();
   /// Sample k; k must not decrease between calls. The reference stays valid until the next call.
   const EnvironmentSample& at(long k);
 
  private:
   std::vector<EnvironmentSample> compute(long b) const;
+  std::vector<EnvironmentSample> interpolate(long k0, long k1) const;  // samples [k0, k1) with every_ > 1
+  static void lagrange_weights(double x, long nodes, double* w);      // at x for the nodes 0 .. nodes-1
   const Environment& env_;
   double dt_;
   long n_;
   bool ahead_;
+  long every_;
+  std::vector<std::array<double, 4>> weights_;  // every_ > 1: the four-node weights at offset o / every_
   long cur_block_ = 0;
   long cur_start_ = 0, cur_end_ = first_block;  // the samples [cur_start_, cur_end_) of cur_
   std::vector<EnvironmentSample> cur_;

@@ -59,6 +59,8 @@ struct Scenario {
   double duration = 86400;             // s
   double control_dt = 0.1;             // s
   double output_dt = 1.0;              // s, a whole multiple of control_dt
+  double env_interval = 0;             // s, environment_interval_s: exact environment samples this far apart, the
+                                       //   control samples between them interpolated (0: every sample exact)
 };
 
 /// One sample of the run; every value belongs to time t.

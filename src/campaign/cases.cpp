@@ -30,6 +30,7 @@ CaseSpec case_spec(const Campaign& c, long i) {
   s.seed = case_seed(c.seed, static_cast<std::uint64_t>(i));
   char name[32];
   std::snprintf(name, sizeof name, "_%06ld", i);
+  s.overrides = c.set;  // the fixed overrides first
   s.overrides.push_back("name=\"" + c.name + name + "\"");
   // the grid point: the last sweep key varies fastest
   long g = i / c.repeat;

@@ -256,8 +256,21 @@ Campaign parse_campaign(const std::string& text, const std::string& origin, cons
     } else {
       ObjectReader::fail("base", base, "must be a run config: a path relative to the campaign file, or an object");
     }
+    // set: fixed overrides of the base for every case (as --set), e.g. environment_interval_s
+    std::vector<std::string> set_keys;
+    {
+      ObjectReader st = top.object("set", true);
+      for (const auto& [key, v] : (top.has("set") ? top.given("set") : empty).items()) {
+        st.resolve(key, v);
+        if (key == "name" || key == "output_dir")
+          ObjectReader::fail("set." + key, v, "\"" + key + "\" cannot be set: set by the campaign for each case");
+        set_keys.push_back(key);
+        c.set.push_back(key + "=" + v.dump());
+      }
+      st.finish();
+    }
     try {
-      c.base = parse_run_config(c.base_text, c.base_origin, {}, data_dir);
+      c.base = parse_run_config(c.base_text, c.base_origin, c.set, data_dir);
     } catch (const ConfigError& e) {
       throw ConfigError(std::string("base: ") + e.what());
     }
@@ -312,6 +325,10 @@ Campaign parse_campaign(const std::string& text, const std::string& origin, cons
             throw ConfigError("dispersions." + db + ": overlaps dispersions." + da + " (both set " + b +
                               "); disperse a key once");
     }
+    for (const auto& k : set_keys)  // a set key is neither dispersed nor swept
+      for (const auto& d : c.dispersions)
+        if (d.key == k || d.key.rfind(k + ".", 0) == 0 || k.rfind(d.key + ".", 0) == 0)
+          throw ConfigError("dispersions." + d.key + ": also set (set." + k + "); set or disperse a key, not both");
     // sweep
     ObjectReader sw = top.object("sweep", true);
     long grid = 1;
@@ -325,6 +342,9 @@ Campaign parse_campaign(const std::string& text, const std::string& origin, cons
       for (const auto& d : c.dispersions)
         if (d.key == key || d.key.rfind(key + ".", 0) == 0 || key.rfind(d.key + ".", 0) == 0)
           throw ConfigError(kp + ": also dispersed (dispersions." + d.key + "); sweep or disperse a key, not both");
+      for (const auto& k : set_keys)
+        if (k == key || k.rfind(key + ".", 0) == 0 || key.rfind(k + ".", 0) == 0)
+          throw ConfigError(kp + ": also set (set." + k + "); set or sweep a key, not both");
       SweepAxis a;
       a.key = key;
       for (const auto& x : v) a.values.push_back(x.dump());

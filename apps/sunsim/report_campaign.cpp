@@ -126,6 +126,13 @@ void one_campaign(std::ostringstream& md, const fs::path& dir, const std::string
       md << (first ? " " : " × ") << "`" << it.key() << "` (" << it.value().size() << ")";
     md << ".";
   }
+  if (cf.is_object() && cf.contains("set") && cf["set"].is_object() && !cf["set"].empty()) {
+    md << " Set for every case:";
+    bool first = true;
+    for (auto it = cf["set"].begin(); it != cf["set"].end(); ++it, first = false)
+      md << (first ? " " : ", ") << "`" << it.key() << "` = " << it.value().dump();
+    md << ".";
+  }
   md << "\n\n";
 
   md << "#### Success rates\n\n"

@@ -192,7 +192,7 @@ RunConfig parse_run_config(const std::string& text, const std::string& origin,
     const double rate = top.number("control_rate_hz", 0.1, 1000, "Hz in [0.1, 1000]", 10.0);
     sc.control_dt = 1.0 / rate;
     sc.output_dt = top.number("output_interval_s", 0, 86400, "seconds in (0, 86400], a whole multiple of the control period", 1.0, true);
-    sc.env_interval = top.number("environment_interval_s", 0, 10, "seconds in [0, 10], 0 or a whole multiple of the control period that divides duration_s", 0.0);
+    sc.env_interval = top.number("environment_interval_s", 0, 5, "seconds in [0, 5], 0 or a whole multiple of the control period that divides duration_s", 0.0);
     rc.output_dir = top.string("output_dir", std::string("out"));
     if (rc.output_dir.empty()) ObjectReader::fail("output_dir", json(""), "must name a folder (default \"out\")");
 

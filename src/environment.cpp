@@ -184,6 +184,8 @@ long EnvironmentStream::block_start(long b) {
 }
 
 double Environment::shadow(const Vec3& r_i, const Vec3& s_i, double sun_distance) const {
+  // (complete() keeps its own r_sun_i: r_i + s_i |d| is r_sun_i only to rounding, and the exact samples must
+  // stay bit for bit what they were)
   if (s_.eclipse_model == EclipseModel::none) return 1.0;
   // complete()'s r_sun_i: from the Earth with the fixed Sun, from the satellite with a moving one
   const Vec3 r_sun_i = s_.sun_model == SunModel::fixed_at_epoch ? Vec3(s_i * sun_distance) : Vec3(r_i + s_i * sun_distance);
@@ -192,6 +194,7 @@ double Environment::shadow(const Vec3& r_i, const Vec3& s_i, double sun_distance
 
 EnvironmentStream::EnvironmentStream(const Environment& env, double dt, long n, bool ahead, long every)
     : env_(env), dt_(dt), n_(n), ahead_(ahead), every_(std::max(1L, every)) {
+  if (every_ > 1 && n_ < 3 * every_) every_ = 1;  // shorter than three intervals: no cubic stencil, exact
   if (every_ > 1 && n_ % every_ != 0)
     throw ConfigError("environment_interval_s: the run's " + std::to_string(n_) + " control periods are not a whole "
                       "number of intervals of " + std::to_string(every_) + " periods");
@@ -286,6 +289,13 @@ std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) 
       o.density += w[a] * e[a].density;
     }
     o.s_i.normalize();
+    // a constant Sun (sun.model fixed_at_epoch) stays bit for bit constant: the weights' sum is 1 only to rounding
+    bool sun_constant = true;
+    for (long a = 1; a < nodes; ++a) sun_constant = sun_constant && e[a].s_i == e[0].s_i && e[a].sun_distance == e[0].sun_distance;
+    if (sun_constant) {
+      o.s_i = e[0].s_i;
+      o.sun_distance = e[0].sun_distance;
+    }
     o.orbit.nu = o.orbit.E = o.orbit.M = std::numeric_limits<double>::quiet_NaN();
     o.anomalies_pending = true;
     o.sun_fraction = env_.shadow(o.orbit.r_i, o.s_i, o.sun_distance);

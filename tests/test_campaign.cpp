@@ -544,7 +544,8 @@ TEST_CASE("campaign CLI: bad campaign files are refused with the key path, nothi
       {{{"seed", -1}}, "seed: -1"},
       {{{"set", {{"name", "x"}}}}, "set.name: \"x\" is not allowed; \"name\" cannot be set"},
       {{{"set", {{"orbit.mean_anomaly_deg", 10}}}}, "dispersions.orbit.mean_anomaly_deg: also set (set.orbit.mean_anomaly_deg)"},
-      {{{"set", {{"environment_interval_s", 0.15}}}}, "environment_interval_s: 0.15 is not allowed"},
+      {{{"set", {{"environment_interval_s", 0.15}}}}, "set: "},
+      {{{"set", {{"controller", {{"kp_Nm_rad", 0.5}}}}}}, "set.controller: {\"kp_Nm_rad\":0.5} is not allowed; must be one key's value"},
   };
   int i = 0;
   for (const auto& [patch, want] : bad) {

@@ -12,13 +12,13 @@
 //    the shipped case4000_env TLE reproduces case4000's two-body state at the epoch within 10 m and 0.01 m/s
 //    (the fit's 1 mm, then the TLE text's digits: 7.8 m, 0.008 m/s, see `sunsim tle`).
 // 6. eclipse.model: sun_fraction is shadow_function(model, r_i, r_sun_i) with the Sun's position from the Earth.
+// 7. An SGP4 error during a run stops it: a decaying debris TLE of the official verification set (28872, which
+//    fails with error 6 at ~55 min, tests/data/sgp4/tcppver.out) run from its epoch: exit 5 naming the time and
+//    the reason, and no output written.
 // 8. environment_interval_s (the interpolated stream): over a whole 24-h run, every control sample against
 //    Environment::at at its instant; the knots exactly, the field within the issue's 1e-3 nT (the cubic's
 //    remainder, (3/128) h^4 max|b^(4)|, is ~1e-5 nT for the field's ~70-s time scale along the orbit), the
 //    others as stated beside each check; and the run's summary of case4000 at the README's precision.
-// 7. An SGP4 error during a run stops it: a decaying debris TLE of the official verification set (28872, which
-//    fails with error 6 at ~55 min, tests/data/sgp4/tcppver.out) run from its epoch: exit 5 naming the time and
-//    the reason, and no output written.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -48,7 +48,8 @@ double angle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm()
 bool same_bits(EnvironmentSample a, const EnvironmentSample& b) {
   complete_anomalies(a);
   return a.orbit.r_i == b.orbit.r_i && a.orbit.v_i == b.orbit.v_i && a.b_i == b.b_i && a.s_i == b.s_i &&
-         a.sun_fraction == b.sun_fraction && a.density == b.density && a.D_e_i == b.D_e_i &&
+         a.sun_fraction == b.sun_fraction && a.sun_distance == b.sun_distance && a.density == b.density &&
+         a.D_e_i == b.D_e_i &&
          a.orbit.nu == b.orbit.nu && a.orbit.E == b.orbit.E && a.orbit.M == b.orbit.M && !a.anomalies_pending;
 }
 }  // namespace
@@ -209,6 +210,23 @@ TEST_CASE("the interpolated environment stream is within its stated error over a
     CHECK(e.D < 1e-10);   // GMST's own rounding (the ulp of its ~3e6-degree argument), which the cubic smooths
     CHECK(e.rho < 1e-11); // relative
   }
+  // the longest interval allowed, 5 s: the field's error 1.3e-4 nT (the one-sided stencils of the last interval
+  // the largest), still within the issue's bound; a run shorter than three intervals is computed exactly
+  {
+    const Scenario sc = scenario("case4000_env", {"duration_s=86400"});
+    const Environment env(environment_settings(sc), igrf());
+    const long n = 864000, every = 50;
+    EnvironmentStream stream(env, sc.control_dt, n, true, every);
+    double eb = 0;
+    for (long k = 0; k <= n; ++k)
+      if (k % every) eb = std::max(eb, (stream.at(k).b_i - env.at(static_cast<double>(k) * sc.control_dt).b_i).norm() / units::nT);
+    WARN("case4000_env, knots 5 s apart: largest field error " << eb << " nT");
+    CHECK(eb <= 1e-3);
+    EnvironmentStream short_run(env, sc.control_dt, 20, true, 10);  // 2 s: no cubic stencil
+    long same = 0;
+    for (long k = 0; k <= 20; ++k) same += same_bits(short_run.at(k), env.at(static_cast<double>(k) * sc.control_dt));
+    CHECK(same == 21);
+  }
   // a run's summary: case4000's metrics at the precision the README prints them (0.1 s, 1e-4 deg, 0.1 RPM)
   NullSink sink;
   const Summary exact = run_simulation(scenario("case4000", {}), igrf(), sink);
@@ -219,5 +237,6 @@ TEST_CASE("the interpolated environment stream is within its stated error over a
   CHECK(std::fabs(interp.wheel_speed_norm_6h - exact.wheel_speed_norm_6h) < units::rpm_to_rad_s(1e-6));
   // a bad interval is refused with its key path
   CHECK_THROWS_WITH(scenario("case4000", {"environment_interval_s=0.15"}), Catch::Contains("environment_interval_s"));
-  CHECK_THROWS_WITH(scenario("case4000", {"environment_interval_s=7"}), Catch::Contains("divides duration_s"));
+  CHECK_THROWS_WITH(scenario("case4000", {"environment_interval_s=7"}), Catch::Contains("environment_interval_s"));
+  CHECK_THROWS_WITH(scenario("case4000", {"environment_interval_s=3.7"}), Catch::Contains("divides duration_s"));
 }

@@ -108,8 +108,10 @@ class EnvironmentStream {
   /// every > 1: only every `every`-th sample is exact (at_many); the ones between are interpolated: a cubic
   /// through the four nearest exact samples (Lagrange; at the ends the four first or last) for the position,
   /// velocity, field, Sun direction and distance, density and D_e_i, and the shadow function evaluated exactly
-  /// at the interpolated position and Sun; their anomalies are left pending (complete_anomalies). n must then be
-  /// a whole multiple of `every`.
+  /// at the interpolated position and Sun (a constant Sun copied); their anomalies are left pending
+  /// (complete_anomalies). n must then be a whole multiple of `every`; a run shorter than three intervals is exact.
+  /// An orbit that fails (an SGP4 error) is reported at the knot that fails, up to two intervals after the first
+  /// control sample that needs it.
   EnvironmentStream(const Environment& env, double dt, long n, bool ahead = true, long every = 1);
   ~EnvironmentStream();
   /// Sample k; k must not decrease between calls. The reference stays valid until the next call.

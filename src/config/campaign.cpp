@@ -264,15 +264,25 @@ Campaign parse_campaign(const std::string& text, const std::string& origin, cons
         st.resolve(key, v);
         if (key == "name" || key == "output_dir")
           ObjectReader::fail("set." + key, v, "\"" + key + "\" cannot be set: set by the campaign for each case");
+        if (v.is_object())
+          ObjectReader::fail("set." + key, v, "must be one key's value (a number, string, boolean or array), not an "
+                                              "object: set each key path inside it");
         set_keys.push_back(key);
         c.set.push_back(key + "=" + v.dump());
       }
       st.finish();
     }
     try {
-      c.base = parse_run_config(c.base_text, c.base_origin, c.set, data_dir);
+      c.base = parse_run_config(c.base_text, c.base_origin, {}, data_dir);
     } catch (const ConfigError& e) {
       throw ConfigError(std::string("base: ") + e.what());
+    }
+    if (!c.set.empty()) {  // the base is fine: an error now is the set's
+      try {
+        c.base = parse_run_config(c.base_text, c.base_origin, c.set, data_dir);
+      } catch (const ConfigError& e) {
+        throw ConfigError(std::string("set: ") + e.what());
+      }
     }
     const json base_resolved = json::parse(c.base.resolved_json);
     for (const auto& m : summary_metrics(Summary{}, c.base.scenario)) c.metric_names.push_back(m.name);
@@ -324,11 +334,11 @@ Campaign parse_campaign(const std::string& text, const std::string& origin, cons
           if (da != db && (a == b || b.rfind(a + ".", 0) == 0))
             throw ConfigError("dispersions." + db + ": overlaps dispersions." + da + " (both set " + b +
                               "); disperse a key once");
+      for (const auto& k : set_keys)  // a set key is not dispersed (the keys a dispersion writes)
+        for (const auto& [a, da] : written)
+          if (a == k || a.rfind(k + ".", 0) == 0 || k.rfind(a + ".", 0) == 0)
+            throw ConfigError("dispersions." + da + ": also set (set." + k + "); set or disperse a key, not both");
     }
-    for (const auto& k : set_keys)  // a set key is neither dispersed nor swept
-      for (const auto& d : c.dispersions)
-        if (d.key == k || d.key.rfind(k + ".", 0) == 0 || k.rfind(d.key + ".", 0) == 0)
-          throw ConfigError("dispersions." + d.key + ": also set (set." + k + "); set or disperse a key, not both");
     // sweep
     ObjectReader sw = top.object("sweep", true);
     long grid = 1;

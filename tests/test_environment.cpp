@@ -170,12 +170,26 @@ TEST_CASE("an SGP4 error during a run stops it with exit 5, the time and the rea
   ::rmdir(d.c_str());
 }
 
+// The sanitizer pass (./test.sh's second) checks memory over a quarter of the day; Release measures the whole day.
+#if defined(__SANITIZE_ADDRESS__)
+#define SUNSIM_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SUNSIM_SANITIZED 1
+#endif
+#endif
+#ifdef SUNSIM_SANITIZED
+constexpr long interp_steps = 216000;  // 6 h
+#else
+constexpr long interp_steps = 864000;  // 24 h
+#endif
+
 TEST_CASE("the interpolated environment stream is within its stated error over a 24-h run", "[environment]") {
   struct Err {
     double b = 0, r = 0, v = 0, s = 0, nu = 0, D = 0, rho = 0;
   };
   for (const char* name : {"case4000", "case4000_env"}) {
-    const Scenario sc = scenario(name, {"duration_s=86400"});
+    const Scenario sc = scenario(name, {"duration_s=" + std::to_string(interp_steps / 10)});
     const Environment env(environment_settings(sc), igrf());
     const long n = std::lround(sc.duration / sc.control_dt), every = 10;  // knots 1 s apart
     EnvironmentStream stream(env, sc.control_dt, n, true, every);
@@ -213,9 +227,9 @@ TEST_CASE("the interpolated environment stream is within its stated error over a
   // the longest interval allowed, 5 s: the field's error 1.3e-4 nT (the one-sided stencils of the last interval
   // the largest), still within the issue's bound; a run shorter than three intervals is computed exactly
   {
-    const Scenario sc = scenario("case4000_env", {"duration_s=86400"});
+    const Scenario sc = scenario("case4000_env", {"duration_s=" + std::to_string(interp_steps / 10)});
     const Environment env(environment_settings(sc), igrf());
-    const long n = 864000, every = 50;
+    const long n = interp_steps, every = 50;
     EnvironmentStream stream(env, sc.control_dt, n, true, every);
     double eb = 0;
     for (long k = 0; k <= n; ++k)
@@ -229,8 +243,9 @@ TEST_CASE("the interpolated environment stream is within its stated error over a
   }
   // a run's summary: case4000's metrics at the precision the README prints them (0.1 s, 1e-4 deg, 0.1 RPM)
   NullSink sink;
-  const Summary exact = run_simulation(scenario("case4000", {}), igrf(), sink);
-  const Summary interp = run_simulation(scenario("case4000", {"environment_interval_s=1"}), igrf(), sink);
+  const std::string d = "duration_s=" + std::to_string(interp_steps / 10);
+  const Summary exact = run_simulation(scenario("case4000", {d}), igrf(), sink);
+  const Summary interp = run_simulation(scenario("case4000", {d, "environment_interval_s=1"}), igrf(), sink);
   CHECK(interp.t_acq_1deg == exact.t_acq_1deg);
   CHECK(interp.t_acq_0p1deg == exact.t_acq_0p1deg);
   CHECK(std::fabs(interp.max_point_err_after_acq - exact.max_point_err_after_acq) < units::deg_to_rad(1e-6));

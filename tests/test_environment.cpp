@@ -170,21 +170,11 @@ TEST_CASE("an SGP4 error during a run stops it with exit 5, the time and the rea
   ::rmdir(d.c_str());
 }
 
-// The sanitizer pass (./test.sh's second) checks memory over a quarter of the day; Release measures the whole day.
-#if defined(__SANITIZE_ADDRESS__)
-#define SUNSIM_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SUNSIM_SANITIZED 1
-#endif
-#endif
-#ifdef SUNSIM_SANITIZED
-constexpr long interp_steps = 216000;  // 6 h
-#else
-constexpr long interp_steps = 864000;  // 24 h
-#endif
+// "(24 h)": like the other whole-day tests, left out of ./test.sh's sanitizer pass (the campaign tests run the
+// interpolated stream there: the shipped campaign's "set").
+constexpr long interp_steps = 864000;  // 24 h of 0.1-s control samples
 
-TEST_CASE("the interpolated environment stream is within its stated error over a 24-h run", "[environment]") {
+TEST_CASE("the interpolated environment stream is within its stated error over a whole run (24 h)", "[environment]") {
   struct Err {
     double b = 0, r = 0, v = 0, s = 0, nu = 0, D = 0, rho = 0;
   };

@@ -119,12 +119,16 @@ EnvironmentSample Environment::at(double t) const {
   return env;
 }
 
+void osculating_anomalies(OrbitState& o) {
+  const KeplerElements osc = kepler_from_rv(o.r_i, o.v_i);  // osculating, for the anomaly columns
+  o.nu = osc.anomaly;
+  o.E = eccentric_from_true(osc.anomaly, osc.e);
+  o.M = mean_from_eccentric(o.E, osc.e);
+}
+
 void complete_anomalies(EnvironmentSample& s) {
   if (!s.anomalies_pending) return;
-  const KeplerElements osc = kepler_from_rv(s.orbit.r_i, s.orbit.v_i);  // osculating, for the anomaly columns
-  s.orbit.nu = osc.anomaly;
-  s.orbit.E = eccentric_from_true(osc.anomaly, osc.e);
-  s.orbit.M = mean_from_eccentric(s.orbit.E, osc.e);
+  osculating_anomalies(s.orbit);
   s.anomalies_pending = false;
 }
 
@@ -201,7 +205,7 @@ EnvironmentStream::EnvironmentStream(const Environment& env, double dt, long n, 
   if (every_ > 1) {  // the four-node weights at every offset from a stencil's first node (0 .. 3 intervals)
     weights_.resize(static_cast<std::size_t>(3 * every_));
     for (long o = 0; o < 3 * every_; ++o)
-      lagrange_weights(static_cast<double>(o) / static_cast<double>(every_), 4, weights_[static_cast<std::size_t>(o)].data());
+      lagrange_weights(static_cast<double>(o) / static_cast<double>(every_), weights_[static_cast<std::size_t>(o)].data());
   }
   cur_ = compute(0);
   if (ahead_ && n_ >= block_start(1)) next_ = std::async(std::launch::async, &EnvironmentStream::compute, this, 1);
@@ -238,10 +242,10 @@ std::vector<EnvironmentSample> EnvironmentStream::compute(long b) const {
   return out;
 }
 
-void EnvironmentStream::lagrange_weights(double x, long nodes, double* w) {
-  for (long a = 0; a < nodes; ++a) {
+void EnvironmentStream::lagrange_weights(double x, double* w) {
+  for (long a = 0; a < 4; ++a) {
     double p = 1;
-    for (long c = 0; c < nodes; ++c)
+    for (long c = 0; c < 4; ++c)
       if (c != a) p *= (x - static_cast<double>(c)) / static_cast<double>(a - c);
     w[a] = p;
   }
@@ -253,7 +257,7 @@ std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) 
   if (n == 0) return out;
   // the exact samples (knots j: sample j every_) whose four-point stencils cover [k0, k1)
   const long last = n_ / every_;  // the last knot: sample n_
-  auto stencil = [&](long k) { return std::clamp(k / every_ - 1, 0L, std::max(0L, last - 3)); };
+  auto stencil = [&](long k) { return std::clamp(k / every_ - 1, 0L, last - 3); };
   const long j0 = stencil(k0), j1 = std::min(last, stencil(k1 - 1) + 3);
   std::vector<double> tk(static_cast<std::size_t>(j1 - j0 + 1));
   for (std::size_t i = 0; i < tk.size(); ++i) tk[i] = static_cast<double>((j0 + static_cast<long>(i)) * every_) * dt_;
@@ -265,21 +269,14 @@ std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) 
       out[i] = knots[static_cast<std::size_t>(k / every_ - j0)];
       continue;
     }
-    const long s0 = stencil(k);
+    const long s0 = stencil(k);  // four knots s0 .. s0 + 3 (the constructor makes the run at least 3 intervals)
     const EnvironmentSample* e = &knots[static_cast<std::size_t>(s0 - j0)];
-    const long nodes = std::min(4L, last - s0 + 1);  // 4, or fewer for a run shorter than three intervals
-    double wl[4];
-    const double* w = wl;
-    if (nodes == 4) {
-      w = weights_[static_cast<std::size_t>(k - s0 * every_)].data();
-    } else {
-      lagrange_weights(static_cast<double>(k - s0 * every_) / static_cast<double>(every_), nodes, wl);
-    }
+    const double* w = weights_[static_cast<std::size_t>(k - s0 * every_)].data();
     EnvironmentSample& o = out[i];
     o.orbit.r_i = o.orbit.v_i = o.b_i = o.s_i = Vec3::Zero();
     o.D_e_i.setZero();
     o.sun_distance = o.density = 0;
-    for (long a = 0; a < nodes; ++a) {
+    for (long a = 0; a < 4; ++a) {
       o.orbit.r_i += w[a] * e[a].orbit.r_i;
       o.orbit.v_i += w[a] * e[a].orbit.v_i;
       o.b_i += w[a] * e[a].b_i;
@@ -289,10 +286,7 @@ std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) 
       o.density += w[a] * e[a].density;
     }
     o.s_i.normalize();
-    // a constant Sun (sun.model fixed_at_epoch) stays bit for bit constant: the weights' sum is 1 only to rounding
-    bool sun_constant = true;
-    for (long a = 1; a < nodes; ++a) sun_constant = sun_constant && e[a].s_i == e[0].s_i && e[a].sun_distance == e[0].sun_distance;
-    if (sun_constant) {
+    if (env_.settings().sun_model == SunModel::fixed_at_epoch) {  // constant: copied (the weights sum to 1 to rounding)
       o.s_i = e[0].s_i;
       o.sun_distance = e[0].sun_distance;
     }

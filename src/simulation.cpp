@@ -148,9 +148,8 @@ Sample make_sample(double t, const EnvironmentSample& env, const Vec4& q, const 
                    const MetricsSample& m, const SensorReadings& y, const Scenario& sc) {
   Sample s;
   s.t = t;
-  EnvironmentSample e = env;  // its osculating anomalies, pending in the stream's SGP4 samples, for this row
-  complete_anomalies(e);
-  s.orbit = e.orbit;
+  s.orbit = env.orbit;
+  if (env.anomalies_pending) osculating_anomalies(s.orbit);  // the stream leaves them to the output rows
   s.q_b_i = q;
   s.w_b_bi = Vec3(x[4], x[5], x[6]);
   s.s_b = s_b;

@@ -41,8 +41,10 @@ struct EnvironmentSample {
                                    //   output-only, so the run fills them for its output rows alone
 };
 
-/// Fills a sample's osculating anomalies (orbit.nu, E, M from r_i, v_i: RV2COE) when they are pending; the
-/// same arithmetic as Environment::at, so the values are bit for bit those of at().
+/// The osculating anomalies nu, E, M of an orbit state from its r_i, v_i (RV2COE).
+void osculating_anomalies(OrbitState& o);
+/// Fills a sample's osculating anomalies when they are pending (osculating_anomalies: the arithmetic of
+/// Environment::at, so the values are bit for bit those of at()).
 void complete_anomalies(EnvironmentSample& s);
 
 /// What the environment is made of (SI; the config reader fills it).
@@ -106,7 +108,7 @@ class EnvironmentStream {
   /// The first sample of block b: 0, 256, 768, 1792, 3840, then 4096 apart.
   static long block_start(long b);
   /// every > 1: only every `every`-th sample is exact (at_many); the ones between are interpolated: a cubic
-  /// through the four nearest exact samples (Lagrange; at the ends the four first or last) for the position,
+  /// through the four nearest exact samples (Lagrange; at the ends the first or last four) for the position,
   /// velocity, field, Sun direction and distance, density and D_e_i, and the shadow function evaluated exactly
   /// at the interpolated position and Sun (a constant Sun copied); their anomalies are left pending
   /// (complete_anomalies). n must then be a whole multiple of `every`; a run shorter than three intervals is exact.
@@ -120,7 +122,7 @@ class EnvironmentStream {
  private:
   std::vector<EnvironmentSample> compute(long b) const;
   std::vector<EnvironmentSample> interpolate(long k0, long k1) const;  // samples [k0, k1) with every_ > 1
-  static void lagrange_weights(double x, long nodes, double* w);      // at x for the nodes 0 .. nodes-1
+  static void lagrange_weights(double x, double* w);                  // at x for the nodes 0, 1, 2, 3
   const Environment& env_;
   double dt_;
   long n_;

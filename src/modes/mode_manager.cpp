@@ -54,6 +54,9 @@ void ModeParams::validate() const {
     bad("modes.friction_ff_viscous_Nms_rad", friction_ff_viscous, "must be >= 0");
   if (!(momentum_margin > 0 && momentum_margin <= 1)) bad("modes.momentum_margin", momentum_margin, "must be in (0, 1]");
   if (!(roll_rate >= 0 && std::isfinite(roll_rate))) bad("modes.roll_rate_deg_s", units::rad_to_deg(roll_rate), "must be >= 0");
+  if (momentum_management && !(inertia.determinant() > 0))
+    throw ConfigError("modes.momentum_management: needs the software's inertia (ModeParams::inertia, which a run "
+                      "sets from spacecraft.inertia_kg_m2)");
   if (!(friction_ff_smoothing > 0 && std::isfinite(friction_ff_smoothing)))
     bad("modes.friction_ff_smoothing_rpm", units::rad_s_to_rpm(friction_ff_smoothing), "must be > 0");
 }

@@ -12,6 +12,7 @@
 // the excesses that prevent pointing removed first. Without a Sun estimate, grad f = H.
 #include <cmath>
 
+#include "adcs/units.hpp"
 #include "mode_steps.hpp"
 
 namespace adcs::modes {
@@ -20,9 +21,8 @@ namespace {
 // Weight of the excesses against the total momentum: at an excess of 3 N m s its part of grad f is 30 N m s
 // against |H| <= 22 N m s, so the bang-bang signs follow the excess where b lets them.
 constexpr double priority = 10;
-constexpr double pi = 3.14159265358979323846;
-constexpr double roll_band = 10 * pi / 180;  // rad: the roll rate is proportional below this error, saturated above
-constexpr double roll_gate = 90 * pi / 180;  // rad: the roll only with +X on the Sun's side
+constexpr double pi = units::pi;
+constexpr double roll_band = units::deg_to_rad(10);  // rad: the roll rate is proportional below this error, saturated above
 }  // namespace
 
 MomentumCommand manage_momentum(const ModeParams& p, const WheelParams& w, const SensorReadings& y,
@@ -52,7 +52,7 @@ MomentumCommand manage_momentum(const ModeParams& p, const WheelParams& w, const
   // saturated coil, goes on the Y-Z diagonal too (|v_x| + sqrt(2) |v_perp| at best). No hysteresis at c: a band
   // down to 0.9 c kept the roll on the wheels longer and delayed the unloading (4 of 12 seeds above 800 RPM at
   // 6 h, against 0 of 12). The roll rate comes on top of the law's saturated slew rate.
-  if (pointing && p.roll_rate > 0 && s.x() > std::cos(roll_gate)) {
+  if (pointing && p.roll_rate > 0 && s.x() > 0) {  // +X on the Sun's side
     const Vec3 v = hp_n > c ? H : Vec3(y.b_b.cross(mm.h_unload_b));
     if (std::hypot(v.y(), v.z()) > 0) {
       const double psi = std::atan2(v.z(), v.y());

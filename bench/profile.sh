@@ -38,7 +38,7 @@ row "  flight software (step of the controller)" "$(( $(count "$tmp/inc.txt" 'ad
 row "  sensors (SensorSuite::read)" "$(count "$tmp/inc.txt" 'adcs::SensorSuite::read')"
 row "  metrics (RunMetrics::add)" "$(count "$tmp/inc.txt" 'adcs::RunMetrics::add')"
 row "CSV thread: CsvWriter::writer_loop" "$(count "$tmp/inc.txt" 'adcs::CsvWriter::writer_loop')"
-row "  shortest round-trip formatting (std::to_chars)" "$(count "$tmp/inc.txt" 'std::to_chars(char*, char*, double)')"
+row "  shortest round-trip formatting (write_shortest)" "$(count "$tmp/inc.txt" 'adcs::write_shortest(char*, double)')"
 echo
 echo "hottest functions (self):"
 awk 'f && NF && n < 12 { print "  " $0; n++ } /^Ir/ && ++h == 2 { f = 1 }' "$tmp/self.txt" | cut -c1-150

@@ -1,6 +1,8 @@
 // output.cpp — atomic files and the streamed CSV writer (see output.hpp).
 #include "adcs/output.hpp"
 
+#include "adcs/shortest_double.hpp"
+
 #include <cerrno>
 #include <array>
 #include <charconv>
@@ -55,9 +57,8 @@ void write_file_atomic(const std::string& path, const std::string& text) {
 }
 
 void append_double(std::string& out, double x) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, x);
-  out.append(buf, r.ptr);
+  char buf[shortest_double_max_chars];
+  out.append(buf, write_shortest(buf, x));
 }
 
 std::string format_double(double x) {
@@ -229,11 +230,10 @@ void CsvWriter::format_row(std::string& o, const Sample& s) {
     std::uint64_t bits;
     std::memcpy(&bits, &row[c], sizeof bits);
     if (ct.len == 0 || bits != ct.bits) {
-      const auto r = std::to_chars(ct.text, ct.text + sizeof ct.text, row[c]);
-      ct.len = static_cast<unsigned char>(r.ptr - ct.text);
+      ct.len = static_cast<unsigned char>(write_shortest(ct.text, row[c]) - ct.text);
       ct.bits = bits;
     }
-    std::memcpy(p, ct.text, ct.len);
+    std::memcpy(p, ct.text, shortest_double_max_chars);  // a fixed size (no call); the line has the room
     p += ct.len;
     *p++ = ',';
   }

@@ -10,7 +10,7 @@
 //   then (the flight software's view): meas_s_b_{x,y,z}, sun_valid, meas_w_b_bi_{x,y,z}_rad_s,
 //   meas_b_b_{x,y,z}_nT, mode
 // preceded by '#' lines: epoch, frames, quaternion order, Euler sequence, `# s_i = x y z`.
-// Numbers are the shortest decimal text that round-trips the double (std::to_chars).
+// Numbers are the shortest decimal text that round-trips the double (write_shortest: std::to_chars's text).
 #pragma once
 #include <array>
 #include <condition_variable>

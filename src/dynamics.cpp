@@ -47,7 +47,57 @@ Rates body_rates(const BodyParams& p, const HeldInputs& u, double t, const doubl
 }
 }  // namespace
 
-void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot) {
+// The right-hand side without disturbance torques (the assignment's and every run without them), written out in
+// scalars: the statements of body_rates and quat_derivative above with Eigen's operation order kept exactly, so
+// the results are the same bits (test_dynamics compares them over random states, every clamp pattern), at about
+// a third of the instructions (the Eigen version's temporaries, Rates and loops cost ~400 per call).
+// Eigen's order (3.4, SSE2 pairs): |q|^2 of the coefficients (x, y, z, w) as (x^2 + z^2) + (y^2 + w^2); a 3x3
+// matrix times a vector as ((a0 + a1) + a2) in rows 0 and 1 (one pair) and a0 + (a1 + a2) in row 2 (the scalar
+// tail's halving reduction); a dot product of 3-vectors ((a0 + a1) + a2); q* v as v + w uv + u x uv, uv = 2 u x v.
+namespace {
+void gyrostat_rhs_plain(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot) {
+  const double qw = x[0], qx = x[1], qy = x[2], qz = x[3];
+  const double qn = std::sqrt((qx * qx + qz * qz) + (qy * qy + qw * qw));
+  const double cw = qw / qn, cx = -(qx / qn), cy = -(qy / qn), cz = -(qz / qn);  // the normalised conjugate
+  const double dt = t - u.t0;
+  const double vx = u.b_i[0] + dt * u.b_i_rate[0], vy = u.b_i[1] + dt * u.b_i_rate[1],
+               vz = u.b_i[2] + dt * u.b_i_rate[2];  // b_i(t)
+  double ux = cy * vz - cz * vy, uy = cz * vx - cx * vz, uz = cx * vy - cy * vx;
+  ux += ux;
+  uy += uy;
+  uz += uz;
+  const double bx = (vx + cw * ux) + (cy * uz - cz * uy), by = (vy + cw * uy) + (cz * ux - cx * uz),
+               bz = (vz + cw * uz) + (cx * uy - cy * ux);  // b_b = D_b_i b_i
+  const double mx = u.m_mtq_b[0], my = u.m_mtq_b[1], mz = u.m_mtq_b[2];
+  const double tx = my * bz - mz * by, ty = mz * bx - mx * bz, tz = mx * by - my * bx;  // m x b_b
+  const double wx = x[4], wy = x[5], wz = x[6];
+  const Mat3& J = p.J_b;
+  const double Hx = ((J(0, 0) * wx + J(0, 1) * wy) + J(0, 2) * wz) + p.J_rw * x[7];
+  const double Hy = ((J(1, 0) * wx + J(1, 1) * wy) + J(1, 2) * wz) + p.J_rw * x[8];
+  const double Hz = (J(2, 0) * wx + (J(2, 1) * wy + J(2, 2) * wz)) + p.J_rw * x[9];
+  const int mask = u.clamp_mask;
+  const double fx = (mask & 1) ? 0.0 : u.tau_rw_b[0], fy = (mask & 2) ? 0.0 : u.tau_rw_b[1],
+               fz = (mask & 4) ? 0.0 : u.tau_rw_b[2];
+  const double rx = (tx - fx) - (wy * Hz - wz * Hy), ry = (ty - fy) - (wz * Hx - wx * Hz),
+               rz = (tz - fz) - (wx * Hy - wy * Hx);
+  const Mat3& M = p.M_inv(mask);
+  const double ax = (M(0, 0) * rx + M(0, 1) * ry) + M(0, 2) * rz;
+  const double ay = (M(1, 0) * rx + M(1, 1) * ry) + M(1, 2) * rz;
+  const double az = M(2, 0) * rx + (M(2, 1) * ry + M(2, 2) * rz);
+  xdot[0] = 0.5 * -((qx * wx + qy * wy) + qz * wz);
+  xdot[1] = 0.5 * (qw * wx + (qy * wz - qz * wy));
+  xdot[2] = 0.5 * (qw * wy + (qz * wx - qx * wz));
+  xdot[3] = 0.5 * (qw * wz + (qx * wy - qy * wx));
+  xdot[4] = ax;
+  xdot[5] = ay;
+  xdot[6] = az;
+  xdot[7] = (mask & 1) ? 0.0 : fx / p.J_rw - ax;
+  xdot[8] = (mask & 2) ? 0.0 : fy / p.J_rw - ay;
+  xdot[9] = (mask & 4) ? 0.0 : fz / p.J_rw - az;
+}
+}  // namespace
+
+void gyrostat_rhs_eigen(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot) {
   const Rates r = body_rates(p, u, t, x);
   const Vec4 qdot = quat_derivative(Vec4(x[0], x[1], x[2], x[3]), Vec3(x[4], x[5], x[6]));
   for (int k = 0; k < 4; ++k) xdot[k] = qdot[k];
@@ -55,6 +105,11 @@ void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, double t, const doub
     xdot[4 + k] = r.wdot[k];
     xdot[7 + k] = (u.clamp_mask & (1 << k)) ? 0.0 : r.tau_free[k] / p.J_rw - r.wdot[k];
   }
+}
+
+void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot) {
+  if (u.dist) gyrostat_rhs_eigen(p, u, t, x, xdot);
+  else gyrostat_rhs_plain(p, u, t, x, xdot);
 }
 
 Vec3 applied_wheel_torque(const BodyParams& p, const HeldInputs& u, double t, const double* x) {

@@ -9,8 +9,13 @@
 // 4. A wheel torque produces the opposite body torque: at w = 0, dH_b/dt = 0 and J' dw/dt = -tau_rw.
 // 5. A clamped wheel keeps its speed (dOmega/dt = 0) and the momentum balance still holds.
 // 6. The attitude part of the right-hand side is the quaternion kinematics, checked by finite differences.
+// 7. The scalar fast path of gyrostat_rhs (runs without disturbance torques) gives the same bits as the Eigen
+//    statement of the same equations (gyrostat_rhs_eigen, what the regression references were made with) over
+//    200 000 random states, inputs and inertias, every clamp pattern, non-unit quaternions included: no tolerance.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
+#include <random>
 
 #include "adcs/attitude.hpp"
 #include "adcs/dynamics.hpp"
@@ -166,4 +171,36 @@ TEST_CASE("the attitude part of the right-hand side is the quaternion kinematics
   const double h = 1e-3;
   const Vec4 fd = (at(h) - at(-h)) / (2 * h);
   for (int k = 0; k < 4; ++k) CHECK(xd[k] == Approx(fd[k]).margin(1e-10));  // O(h^2 |w|^3) ~ 1e-11
+}
+
+TEST_CASE("the scalar right-hand side gives the bits of its Eigen statement", "[dynamics]") {
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const auto v3 = [&](double scale) -> Vec3 { return Vec3(n01(rng), n01(rng), n01(rng)) * scale; };
+  long differing = 0, states = 0;
+  for (int body = 0; body < 200; ++body) {
+    Mat3 A;
+    for (int i = 0; i < 9; ++i) A.data()[i] = n01(rng);
+    const BodyParams p(A * A.transpose() * 50.0 + 300.0 * Mat3::Identity(), 0.01 + 0.01 * std::fabs(n01(rng)));
+    for (int i = 0; i < 1000; ++i) {
+      HeldInputs u;
+      u.tau_rw_b = v3(0.05);
+      u.m_mtq_b = v3(20.0);
+      u.b_i = v3(3e-5);
+      u.b_i_rate = v3(5e-8);
+      u.t0 = 1e4 * std::fabs(n01(rng));
+      u.clamp_mask = i % 8;
+      double x[10];
+      for (double& xi : x) xi = n01(rng);
+      for (int k = 7; k < 10; ++k) x[k] *= 500.0;
+      const double t = u.t0 + 0.1 * std::fabs(n01(rng));
+      double fast[10], ref[10];
+      gyrostat_rhs(p, u, t, x, fast);
+      gyrostat_rhs_eigen(p, u, t, x, ref);
+      ++states;
+      if (std::memcmp(fast, ref, sizeof fast) != 0) ++differing;
+    }
+  }
+  INFO(differing << " of " << states << " states differ in at least one bit");
+  CHECK(differing == 0);
 }

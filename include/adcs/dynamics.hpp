@@ -55,6 +55,9 @@ struct HeldInputs {
 
 /// The right-hand side at time t. Assumes a finite state; q need not be exactly unit (it is normalised).
 void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot);
+/// The same in Eigen's vector statements (the disturbance torques' path, and the reference that tests hold the
+/// scalar fast path of gyrostat_rhs to, bit for bit).
+void gyrostat_rhs_eigen(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot);
 /// The motor torques actually applied in state x at time t (clamped wheels: J_rw dw_k/dt), N m.
 Vec3 applied_wheel_torque(const BodyParams& p, const HeldInputs& u, double t, const double* x);
 

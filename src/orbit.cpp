@@ -20,6 +20,7 @@
 
 #include "adcs/attitude.hpp"
 #include "adcs/error.hpp"
+#include "adcs/remainder.hpp"
 #include "adcs/units.hpp"
 
 namespace adcs {
@@ -30,7 +31,7 @@ constexpr double earth_equatorial_radius = 6378137.0;  // m, WGS84 a (NIMA TR835
 
 // x reduced to [0, 2 pi).
 double wrap_two_pi(double x) {
-  double r = std::fmod(x, two_pi);
+  double r = fmod_exact(x, two_pi);  // std::fmod's bits, faster (remainder.hpp)
   if (r < 0.0) r += two_pi;
   if (r >= two_pi) r = 0.0;  // -tiny + 2 pi rounded to 2 pi
   return r;

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "adcs/error.hpp"
+#include "adcs/remainder.hpp"
 #include "adcs/orbit.hpp"
 #include "adcs/units.hpp"
 
@@ -45,7 +46,7 @@ double gstime(double jdut1) {
   const double tut1 = (jdut1 - 2451545.0) / 36525.0;
   double temp = -6.2e-6 * tut1 * tut1 * tut1 + 0.093104 * tut1 * tut1 +
                 (876600.0 * 3600.0 + 8640184.812866) * tut1 + 67310.54841;  // s
-  temp = std::fmod(temp * (pi / 180.0) / 240.0, two_pi);  // 360 deg / 86400 s = 1/240 deg/s
+  temp = fmod_exact(temp * (pi / 180.0) / 240.0, two_pi);  // 360 deg / 86400 s = 1/240 deg/s
   if (temp < 0.0) temp += two_pi;
   return temp;
 }
@@ -116,7 +117,7 @@ Dscom dscom(double epoch, double ep, double argpp, double tc, double inclp, doub
   // Initialise the lunar and solar terms.
   rec.peo = rec.pinco = rec.plo = rec.pgho = rec.pho = 0.0;
   d.day = epoch + 18261.5 + tc / 1440.0;  // days from 1900 Jan 0.5
-  const double xnodce = std::fmod(4.5236020 - 9.2422029e-4 * d.day, two_pi);
+  const double xnodce = fmod_exact(4.5236020 - 9.2422029e-4 * d.day, two_pi);
   const double stem = std::sin(xnodce), ctem = std::cos(xnodce);
   const double zcosil = 0.91375164 - 0.03568096 * ctem;
   const double zsinil = std::sqrt(1.0 - zcosil * zcosil);
@@ -193,8 +194,8 @@ Dscom dscom(double epoch, double ep, double argpp, double tc, double inclp, doub
     }
   }
 
-  rec.zmol = std::fmod(4.7199672 + 0.22997150 * d.day - d.gam, two_pi);
-  rec.zmos = std::fmod(6.2565837 + 0.017201977 * d.day, two_pi);
+  rec.zmol = fmod_exact(4.7199672 + 0.22997150 * d.day - d.gam, two_pi);
+  rec.zmos = fmod_exact(6.2565837 + 0.017201977 * d.day, two_pi);
 
   // Solar periodic coefficients.
   rec.se2 = 2.0 * d.ss1 * d.ss6;
@@ -266,7 +267,7 @@ void dsinit(const Dscom& d, double tc, double eccsq, Record& rec) {
   }
 
   // Resonances. (The reference also advances em, inclm, ... by the rates times t here; at t = 0 that is nil.)
-  const double theta = std::fmod(rec.gsto + tc * rptim, two_pi);
+  const double theta = fmod_exact(rec.gsto + tc * rptim, two_pi);
   if (rec.irez == 0) return;
   const double aonv = std::pow(nm / rec.xke, x2o3);
 
@@ -338,7 +339,7 @@ void dsinit(const Dscom& d, double tc, double eccsq, Record& rec) {
     temp = 2.0 * temp1 * root54;
     rec.d5421 = temp * f542 * g521;
     rec.d5433 = temp * f543 * g533;
-    rec.xlamo = std::fmod(rec.mo + rec.nodeo + rec.nodeo - theta - theta, two_pi);
+    rec.xlamo = fmod_exact(rec.mo + rec.nodeo + rec.nodeo - theta - theta, two_pi);
     rec.xfact = rec.mdot + rec.dmdt + 2.0 * (rec.nodedot + rec.dnodt - rptim) - rec.no;
   }
 
@@ -354,7 +355,7 @@ void dsinit(const Dscom& d, double tc, double eccsq, Record& rec) {
     rec.del2 = 2.0 * rec.del1 * f220 * g200 * q22;
     rec.del3 = 3.0 * rec.del1 * f330 * g300 * q33 * aonv;
     rec.del1 = rec.del1 * f311 * g310 * q31 * aonv;
-    rec.xlamo = std::fmod(rec.mo + rec.nodeo + rec.argpo - theta, two_pi);
+    rec.xlamo = fmod_exact(rec.mo + rec.nodeo + rec.argpo - theta, two_pi);
     const double xpidot = rec.argpdot + rec.nodedot;
     rec.xfact = rec.mdot + xpidot - rptim + rec.dmdt + rec.domdt + rec.dnodt - rec.no;
   }
@@ -373,7 +374,7 @@ void dspace(const Record& rec, double t, MeanElements& m) {
   constexpr double rptim = 4.37526908801129966e-3;
   constexpr double stepp = 720.0, stepn = -720.0, step2 = 259200.0;
 
-  const double theta = std::fmod(rec.gsto + t * rptim, two_pi);
+  const double theta = fmod_exact(rec.gsto + t * rptim, two_pi);
   m.em += rec.dedt * t;
   m.inclm += rec.didt * t;
   m.argpm += rec.domdt * t;
@@ -477,7 +478,7 @@ void dpper(const Record& rec, double t, double& ep, double& inclp, double& nodep
     const double dbet = -ph * sinop + pinc * cosip * cosop;
     alfdp = alfdp + dalf;
     betdp = betdp + dbet;
-    nodep = std::fmod(nodep, two_pi);  // opsmode 'i': no shift of a negative node into [0, 2 pi)
+    nodep = fmod_exact(nodep, two_pi);  // opsmode 'i': no shift of a negative node into [0, 2 pi)
     double xls = mp + argpp + cosip * nodep;
     const double dls = pl + pgh - pinc * nodep * sinip;
     xls = xls + dls;
@@ -539,10 +540,10 @@ KernelOut propagate(const Record& rec, double t) {
   if (m.em < 1.0e-6) m.em = 1.0e-6;
   m.mm = m.mm + rec.no * templ;
   double xlm = m.mm + m.argpm + m.nodem;
-  m.nodem = std::fmod(m.nodem, two_pi);
-  m.argpm = std::fmod(m.argpm, two_pi);
-  xlm = std::fmod(xlm, two_pi);
-  m.mm = std::fmod(xlm - m.argpm - m.nodem, two_pi);
+  m.nodem = fmod_exact(m.nodem, two_pi);
+  m.argpm = fmod_exact(m.argpm, two_pi);
+  xlm = fmod_exact(xlm, two_pi);
+  m.mm = fmod_exact(xlm - m.argpm - m.nodem, two_pi);
 
   // Lunar-solar periodics.
   double ep = m.em, xincp = m.inclm, argpp = m.argpm, nodep = m.nodem, mp = m.mm;
@@ -574,7 +575,7 @@ KernelOut propagate(const Record& rec, double t) {
   const double xl = mp + argpp + nodep + temp * xlcof * axnl;
 
   // Kepler's equation in the equinoctial form (at most 10 Newton steps, each limited to 0.95 rad).
-  const double u = std::fmod(xl - nodep, two_pi);
+  const double u = fmod_exact(xl - nodep, two_pi);
   double eo1 = u, tem5 = 9999.9, sineo1 = 0.0, coseo1 = 0.0;
   for (int ktr = 1; std::abs(tem5) >= 1.0e-12 && ktr <= 10; ++ktr) {
     sineo1 = std::sin(eo1);
@@ -824,7 +825,7 @@ constexpr double mu_wgs72 = wgs72::mu * 1e9;  // m^3/s^2
 using FitParams = std::array<double, 6>;
 
 double wrap_2pi(double x) {
-  x = std::fmod(x, two_pi);
+  x = fmod_exact(x, two_pi);
   if (x < 0.0) x += two_pi;
   return x >= two_pi ? 0.0 : x;
 }
@@ -832,7 +833,7 @@ double wrap_2pi(double x) {
 // The parameters into a TLE (inclination folded into [0, pi] with R3(node) R1(-i) R3(w) = R3(node + pi) R1(i)
 // R3(w + pi)). False if they leave the elliptic domain.
 bool set_elements(const FitParams& p, Tle& t) {
-  double ex = p[1], ey = p[2], i = std::fmod(p[3], two_pi), node = p[4], lam = p[5];
+  double ex = p[1], ey = p[2], i = fmod_exact(p[3], two_pi), node = p[4], lam = p[5];
   if (i < 0.0) i += two_pi;
   if (i > pi) {  // i in (pi, 2 pi) is -(2 pi - i)
     i = two_pi - i;

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "adcs/error.hpp"
+#include "adcs/remainder.hpp"
 #include "adcs/units.hpp"
 
 namespace adcs {
@@ -166,7 +167,7 @@ double jd_to_gmst(const JulianDate& jd_ut1) {
   // evaluated by Horner's rule as Julia's @evalpoly does.
   double theta = 67310.54841 + t * ((876600.0 * 3600.0 + 8640184.812866) + t * (0.093104 + t * (-6.2e-6)));
   // Julia's mod(theta, 86400): result in [0, 86400) for either sign of theta.
-  theta = std::fmod(theta, seconds_per_day);
+  theta = fmod_exact(theta, seconds_per_day);  // std::fmod's bits (remainder.hpp)
   if (theta < 0.0) theta += seconds_per_day;
   double gmst = theta * units::pi / 43200.0;
   if (gmst >= units::two_pi) gmst -= units::two_pi;  // theta within an ulp of 86400

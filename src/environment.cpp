@@ -98,11 +98,12 @@ void Environment::orbit_and_point(double t, EnvironmentSample& env, FieldPoint& 
   const JulianDate jd = jd_add_seconds(jd0_, t);
   env.D_e_i = dcm_pef_from_teme(jd_to_gmst(jd));
   const Vec3 r_e = env.D_e_i * env.orbit.r_i;
-  const Geodetic g = ecef_to_geodetic(r_e);
-  // The sines and cosines once for IGRF and D_n_e; the longitude's straight from r_e (no trigonometry).
-  fp.sin_lat = std::sin(g.lat);
-  fp.cos_lat = std::cos(g.lat);
-  const double p = std::hypot(r_e.x(), r_e.y());
+  // The sines and cosines once for IGRF and D_n_e (those the height needed); the longitude's straight from r_e
+  // (no trigonometry, no angle).
+  const GeodeticPoint g = ecef_to_geodetic_point(r_e);
+  fp.sin_lat = g.sin_lat;
+  fp.cos_lat = g.cos_lat;
+  const double p = g.p;
   fp.sin_lon = p > 0 ? r_e.y() / p : 0.0;
   fp.cos_lon = p > 0 ? r_e.x() / p : 1.0;
   fp.h = g.h;

@@ -37,17 +37,12 @@ Vec3 geodetic_to_ecef(const Geodetic& g) {
   return Vec3((N + g.h) * cl * std::cos(g.lon), (N + g.h) * cl * std::sin(g.lon), (N * (1.0 - wgs84::e2) + g.h) * sl);
 }
 
-Geodetic ecef_to_geodetic(const Vec3& r_e) {
+namespace {
+// Latitude and height (and the latitude's sine and cosine) from p = hypot(x, y) and z: the method above.
+GeodeticPoint meridian_solution(double p, double z, const Vec3& r_e) {
   constexpr double a = wgs84::a;
   constexpr double b = wgs84::b;
   constexpr double c2 = a * a - b * b;  // a^2 - b^2 = a^2 e^2
-  const double p = std::hypot(r_e.x(), r_e.y());
-  const double z = r_e.z();
-
-  Geodetic g;
-  g.lon = (p == 0.0) ? 0.0 : std::atan2(r_e.y(), r_e.x());  // on the axis: longitude 0 by convention
-  if (g.lon <= -units::pi) g.lon += units::two_pi;           // (-pi, pi]
-
   double beta = std::atan2(a * z, b * p);
   constexpr int max_iterations = 30;
   for (int k = 0; k < max_iterations; ++k) {
@@ -66,9 +61,29 @@ Geodetic ecef_to_geodetic(const Vec3& r_e) {
     }
   }
   const double sb = std::sin(beta), cb = std::cos(beta);
+  GeodeticPoint g;
   g.lat = std::atan2(a * sb, b * cb);
-  g.h = (p - a * cb) * std::cos(g.lat) + (z - b * sb) * std::sin(g.lat);
+  g.sin_lat = std::sin(g.lat);
+  g.cos_lat = std::cos(g.lat);
+  g.h = (p - a * cb) * g.cos_lat + (z - b * sb) * g.sin_lat;
+  g.p = p;
   return g;
+}
+}  // namespace
+
+Geodetic ecef_to_geodetic(const Vec3& r_e) {
+  const double p = std::hypot(r_e.x(), r_e.y());
+  Geodetic g;
+  g.lon = (p == 0.0) ? 0.0 : std::atan2(r_e.y(), r_e.x());  // on the axis: longitude 0 by convention
+  if (g.lon <= -units::pi) g.lon += units::two_pi;           // (-pi, pi]
+  const GeodeticPoint m = meridian_solution(p, r_e.z(), r_e);
+  g.lat = m.lat;
+  g.h = m.h;
+  return g;
+}
+
+GeodeticPoint ecef_to_geodetic_point(const Vec3& r_e) {
+  return meridian_solution(std::hypot(r_e.x(), r_e.y()), r_e.z(), r_e);
 }
 
 }  // namespace adcs

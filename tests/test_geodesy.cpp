@@ -9,6 +9,8 @@
 //      recovered to < 1e-11 rad and < 1e-6 m (the header's bounds), longitude to < 1e-11 rad off the poles.
 //   4. ECEF -> geodetic -> ECEF round trips for 20 000 directions and radii from 6279 km (99 km below the equator) to 106 378 km:
 //      the point is recovered to < 1e-6 m.
+//   5. ecef_to_geodetic_point (the environment's form) gives ecef_to_geodetic's latitude and height bit for bit,
+//      with std::sin / std::cos of that latitude and std::hypot(x, y), over the same 20 000 points and the poles.
 // Sources:
 //   [V] Vallado (2013), Ex. 3-3 (ECEF to geodetic latitude, longitude, height), with his Earth constants
 //       R = 6378.1363 km, e = 0.081819221456 (not exactly WGS84's 6378.137 km, 0.0818191908426).
@@ -109,4 +111,24 @@ TEST_CASE("ECEF -> geodetic -> ECEF round trips over directions and radii", "[ge
     max_r = std::max(max_r, (geodetic_to_ecef(g) - r).norm());
   }
   CHECK(max_r <= 1e-6);
+}
+
+TEST_CASE("ecef_to_geodetic_point gives the bits of ecef_to_geodetic", "[geodesy]") {
+  long differ = 0, n = 0;
+  const auto check = [&](const Vec3& r) {
+    const Geodetic g = ecef_to_geodetic(r);
+    const GeodeticPoint p = ecef_to_geodetic_point(r);
+    ++n;
+    if (!(p.lat == g.lat && p.h == g.h && p.sin_lat == std::sin(g.lat) && p.cos_lat == std::cos(g.lat) &&
+          p.p == std::hypot(r.x(), r.y())))
+      ++differ;
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const double u = (i + 0.5) / 20000.0, lat = std::asin(2 * u - 1), lon = 2.399963229728653 * i;  // Fibonacci
+    const double radius = 6279e3 + 1e8 * std::fmod(0.618033988749895 * i, 1.0);
+    check(radius * Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)));
+  }
+  for (double z : {6356752.314245, -6356752.314245, 7e6, -7e6}) check(Vec3(0, 0, z));
+  INFO(differ << " of " << n << " points differ");
+  CHECK(differ == 0);
 }

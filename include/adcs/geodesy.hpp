@@ -24,4 +24,13 @@ struct Geodetic {
 Vec3 geodetic_to_ecef(const Geodetic& g);
 Geodetic ecef_to_geodetic(const Vec3& r_e);
 
+/// What the field model needs of a point, without the longitude's angle: ecef_to_geodetic's latitude and height
+/// (the same bits), the latitude's sine and cosine, and p = hypot(x, y) (the longitude's are y / p and x / p).
+struct GeodeticPoint {
+  double lat = 0, h = 0;           // rad, m: as Geodetic
+  double sin_lat = 0, cos_lat = 1;  // of lat
+  double p = 0;                     // m, distance from the polar axis
+};
+GeodeticPoint ecef_to_geodetic_point(const Vec3& r_e);
+
 }  // namespace adcs

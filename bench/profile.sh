@@ -4,16 +4,19 @@
 # Instruction counts are exact and do not depend on the machine's load (unlike times on this shared 2-core
 # machine), so the README's profile table quotes them; times come from bench_run.
 #
-# Usage:  bench/profile.sh [CONFIG=configs/case4000.json] [DURATION_S=7200]      (needs valgrind; ~10 s)
+# Usage:  bench/profile.sh [CONFIG=configs/case4000.json] [DURATION_S=7200] ["KEY=VALUE ..." extra --set]
+#         (needs valgrind; ~10 s). The report's campaign-case profile: "environment_interval_s=1
+#         output_interval_s=7200" (the shipped campaigns' environment, no time series to speak of).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-config=${1:-$root/configs/case4000.json}; dur=${2:-7200}
+config=${1:-$root/configs/case4000.json}; dur=${2:-7200}; extra=()
+for kv in ${3:-}; do extra+=(--set "$kv"); done
 sunsim="${SUNSIM_BUILD_DIR:-$root/build}/sunsim"
 command -v valgrind >/dev/null || { echo "profile.sh: valgrind not found (Debian: apt-get install valgrind)" >&2; exit 1; }
 [ -x "$sunsim" ] || { echo "profile.sh: $sunsim not built (scripts/build.sh)" >&2; exit 1; }
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/sunsim-profile.XXXXXX"); trap 'rm -rf "$tmp"' EXIT
 valgrind --tool=callgrind --callgrind-out-file="$tmp/cg.out" "$sunsim" run --config "$config" \
-  --set duration_s="$dur" -q -o "$tmp" 2>"$tmp/vg.log" || { cat "$tmp/vg.log" >&2; exit 1; }
+  --set duration_s="$dur" "${extra[@]}" -q -o "$tmp" 2>"$tmp/vg.log" || { cat "$tmp/vg.log" >&2; exit 1; }
 steps=$(grep -o '"control_steps": *[0-9]*' "$tmp"/*.summary.json | grep -o '[0-9]*$')
 callgrind_annotate --inclusive=yes --threshold=100 "$tmp/cg.out" >"$tmp/inc.txt" 2>/dev/null
 callgrind_annotate --inclusive=no --threshold=100 "$tmp/cg.out" >"$tmp/self.txt" 2>/dev/null
@@ -22,7 +25,7 @@ total=$(awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1; exit }' "$tmp/inc.t
 count() { awk -v p="$2" 'index($0, p) { gsub(",", "", $1); if ($1 + 0 > m) m = $1 + 0 } END { print m + 0 }' "$1"; }
 row() { printf "| %-58s | %8.0f | %5.1f %% |\n" "$1" "$(awk -v c="$2" -v n="$steps" 'BEGIN { print c / n }')" \
         "$(awk -v c="$2" -v t="$total" 'BEGIN { print 100 * c / t }')"; }
-echo "profile of $(basename "$config"), ${dur} s (${steps} control steps), callgrind instructions (all threads)"
+echo "profile of $(basename "$config") ${3:-}, ${dur} s (${steps} control steps), callgrind instructions (all threads)"
 echo
 echo "| stage (inclusive) | instr/step | share |"
 echo "| --- | --- | --- |"
@@ -30,7 +33,8 @@ row "everything (all threads)" "$total"
 row "environment thread: EnvironmentStream::compute" "$(count "$tmp/inc.txt" 'adcs::EnvironmentStream::compute')"
 row "  IGRF (field_ned_nT_batch, or field_ned_nT per point)" "$(count "$tmp/inc.txt" 'adcs::IgrfModel::field_ned_nT')"
 row "  orbit (TwoBodyOrbit::at / Sgp4::at)" "$(( $(count "$tmp/inc.txt" 'adcs::TwoBodyOrbit::at') + $(count "$tmp/inc.txt" 'adcs::Sgp4::at') ))"
-row "  geodetic latitude and height (ecef_to_geodetic)" "$(count "$tmp/inc.txt" 'adcs::ecef_to_geodetic')"
+row "  geodetic latitude and height (ecef_to_geodetic_point)" "$(count "$tmp/inc.txt" 'adcs::ecef_to_geodetic')"
+row "  interpolated stream, its exact knots included (interpolate)" "$(count "$tmp/inc.txt" 'adcs::EnvironmentStream::interpolate')"
 row "  Sun (sun_vector) and shadow (shadow_function)" "$(( $(count "$tmp/inc.txt" 'adcs::sun_vector(') + $(count "$tmp/inc.txt" 'adcs::shadow_function') ))"
 row "main thread: run_simulation" "$(count "$tmp/inc.txt" 'adcs::run_simulation(')"
 row "  plant: RK4 and event location (Plant::advance)" "$(count "$tmp/inc.txt" 'adcs::Plant::advance')"

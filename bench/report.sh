@@ -14,7 +14,7 @@ readme=0
 if [ "${1:-}" = --readme ]; then readme=1; shift; fi
 repeats=${1:-5}
 build="${SUNSIM_BUILD_DIR:-$root/build}"
-for b in bench_run bench_igrf bench_campaign sunsim; do
+for b in bench_run bench_igrf bench_campaign bench_format sunsim; do
   [ -x "$build/$b" ] || { echo "report.sh: $build/$b not built (scripts/build.sh)" >&2; exit 1; }
 done
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/sunsim-bench.XXXXXX"); trap 'rm -rf "$tmp"' EXIT
@@ -27,6 +27,7 @@ l0=$(load)
 say "bench_run $repeats ..."; "$build/bench_run" "$repeats" >"$tmp/run.txt"
 say "bench_igrf ..."; "$build/bench_igrf" >"$tmp/igrf.txt"
 say "bench_campaign ..."; "$build/bench_campaign" 6 3600 >"$tmp/campaign.txt"
+say "bench_format ..."; "$build/bench_format" >"$tmp/format.txt"
 say "40 campaign cases on 2 jobs ..."
 t0=$(date +%s.%N)
 "$build/sunsim" campaign --config "$root/configs/campaign_acq4000.json" --shard 1/25 --jobs 2 -o "$tmp/c" -q
@@ -36,6 +37,8 @@ per_min=$(awk -v a="$t0" -v b="$t1" -v n="$ncase" 'BEGIN { printf "%.0f", n / (b
 say "profile (callgrind) ..."
 "$root/bench/profile.sh" "$root/configs/case4000.json" 7200 >"$tmp/prof_ideal.txt"
 "$root/bench/profile.sh" "$root/configs/realistic4000.json" 7200 >"$tmp/prof_real.txt"
+"$root/bench/profile.sh" "$root/configs/case4000.json" 7200 "environment_interval_s=1 output_interval_s=7200" \
+  >"$tmp/prof_case.txt"
 l1=$(load)
 commit=$(git -C "$root" describe --always --dirty --tags 2>/dev/null || echo unknown)
 total_row() { awk -F'|' '/everything/ { gsub(/ /, "", $3); print $3 }' "$1"; }
@@ -56,7 +59,8 @@ total_row() { awk -F'|' '/everything/ { gsub(/ /, "", $3); print $3 }' "$1"; }
   echo "| IGRF single point | \`build/bench_igrf\` | **$(key "$tmp/igrf.txt" igrf_us_per_eval) µs** | ≤ 0.20 µs |"
   echo "| start-up to the first control step (load, check, the first environment block) | \`build/bench_run $repeats\` (first_step_ms) | **$(key "$tmp/run.txt" first_step_ms) ms** | ≤ 5 ms |"
   echo "| a campaign's overhead per case over a standalone run | \`build/bench_campaign 6 3600\` | **$(awk -v o="$(key "$tmp/campaign.txt" overhead)" 'BEGIN { printf "%+.1f %%", 100 * o }')** | ≤ 5 % |"
-  echo "| instructions per control step, all threads: case4000 / realistic4000 | \`bench/profile.sh\` | $(total_row "$tmp/prof_ideal.txt") / $(total_row "$tmp/prof_real.txt") | |"
+  echo "| the CSV's number text (shortest round trip), ns per number: ours (\`write_shortest\`) against \`std::to_chars\` | \`build/bench_format\` | $(key "$tmp/format.txt" format_ns_ours) ns against $(key "$tmp/format.txt" format_ns_std) ns ($(key "$tmp/format.txt" ratio)×) | |"
+  echo "| instructions per control step, all threads: case4000 / realistic4000 / a campaign case | \`bench/profile.sh\` | $(total_row "$tmp/prof_ideal.txt") / $(total_row "$tmp/prof_real.txt") / $(total_row "$tmp/prof_case.txt") | |"
   echo
   echo "Where the instructions go (\`bench/profile.sh\`: callgrind on the first 2 h of case4000, exact counts):"
   echo
@@ -64,6 +68,10 @@ total_row() { awk -F'|' '/everything/ { gsub(/ /, "", $3); print $3 }' "$1"; }
   echo "The same for realistic4000 (\`bench/profile.sh configs/realistic4000.json\`):"
   echo
   sed -n '/^| stage/,/^$/p' "$tmp/prof_real.txt"
+  echo "And for a campaign case: case4000 with the shipped campaigns' interpolated environment and no time series"
+  echo "(\`bench/profile.sh configs/case4000.json 7200 \"environment_interval_s=1 output_interval_s=7200\"\`):"
+  echo
+  sed -n '/^| stage/,/^$/p' "$tmp/prof_case.txt"
   cat "$root/bench/notes.md"
   echo "<!-- bench:end -->"
 } >"$tmp/block.md"

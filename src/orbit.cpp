@@ -59,7 +59,10 @@ double solve_kepler(double M_in, double e) {
   if (e == 0.0) return M;
 
   double lo = M - e, hi = M + e;                                 // the root's bracket
-  double E = M + 0.85 * e * (std::sin(M) >= 0.0 ? 1.0 : -1.0);  // Danby's start [3]
+  // Danby's start [3], E = M + 0.85 e sign(sin M). M is in [0, 2 pi): sin M >= 0 exactly for M <= pi_double
+  // (the double nearest pi is below pi, the next one above it; sin is correctly signed there), so the sign
+  // needs no sine (test_orbit checks the equivalence around 0, pi and 2 pi).
+  double E = M + 0.85 * e * (M <= units::pi ? 1.0 : -1.0);
   if (!(E > lo && E < hi)) E = 0.5 * (lo + hi);
   constexpr int max_iterations = 100;
   for (int k = 0; k < max_iterations; ++k) {
@@ -117,6 +120,8 @@ TwoBodyOrbit::TwoBodyOrbit(const KeplerElements& el) : el_(el) {
                                      : mean_from_eccentric(eccentric_from_true(el.anomaly, el.e), el.e);
   // Perifocal -> TEME: ROT3(-RAAN) ROT1(-i) ROT3(-argp) [1, Alg. 10].
   D_i_pqw_ = rot3(-el.raan) * rot1(-el.i) * rot3(-el.argp);
+  p_ = el.a * (1.0 - el.e * el.e);  // constants of at(): computed once, the same bits
+  k_ = std::sqrt(earth::mu / p_);
 }
 
 double TwoBodyOrbit::period() const { return two_pi / n_; }  // = 2 pi sqrt(a^3 / mu)
@@ -128,11 +133,9 @@ OrbitState TwoBodyOrbit::at(double t) const {
   s.E = solve_kepler(s.M, el_.e);
   s.nu = true_from_eccentric(s.E, el_.e);
   // COE2RV [1, Alg. 10]: perifocal position and velocity from the semi-latus rectum p = a (1 - e^2).
-  const double e = el_.e;
-  const double p = el_.a * (1.0 - e * e);
+  const double e = el_.e, p = p_, k = k_;
   const double cn = std::cos(s.nu), sn = std::sin(s.nu);
   const double r = p / (1.0 + e * cn);
-  const double k = std::sqrt(earth::mu / p);
   s.r_i = D_i_pqw_ * Vec3(r * cn, r * sn, 0.0);
   s.v_i = D_i_pqw_ * Vec3(-k * sn, k * (e + cn), 0.0);
   return s;

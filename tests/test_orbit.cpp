@@ -15,6 +15,8 @@
 //   8. The constructor's validation: ConfigError naming the element.
 //   9. `sunsim propagate`: the worked example through the CLI (CSV header, round-trip numbers), and the
 //      documented errors with exit code 3.
+//  10. The sign of sin M equals that of M <= pi over [0, 2 pi) (solve_kepler's start without a sine): a grid and
+//      the 200 000 doubles on each side of 0, pi and 2 pi.
 // Sources:
 //   [A] The assignment (../shared/spec/assignment-cmc-233-4.pt.md): epoch 2020-06-04 11:00:00 UTC,
 //       a = 7130.982 km, e = 0.001111, i = 98.405 deg, RAAN = 230.297 deg, argp = 90 deg, true anomaly 305 deg;
@@ -369,3 +371,26 @@ TEST_CASE("sunsim propagate: the worked example through the CLI", "[orbit][cli]"
   }
 }
 #endif
+
+TEST_CASE("the sign of sin M is that of M <= pi over [0 2 pi)", "[orbit]") {
+  // solve_kepler's starting guess takes sign(sin M) from M <= pi (no sine): the same answer at every double of
+  // [0, 2 pi), checked on a grid and on the 200 000 doubles on each side of 0, pi and the top of the range.
+  long differ = 0, n = 0;
+  const auto check = [&](double M) {
+    ++n;
+    if ((std::sin(M) >= 0.0) != (M <= units::pi)) ++differ;
+  };
+  for (int i = 0; i < 1000000; ++i) check(units::two_pi * (i / 1000000.0));
+  for (double c : {0.0, units::pi, std::nextafter(units::two_pi, 0.0)}) {
+    double lo = c, hi = c;
+    for (int i = 0; i < 200000; ++i) {
+      lo = std::nextafter(lo, -1.0);
+      hi = std::nextafter(hi, 7.0);
+      if (lo >= 0.0) check(lo);
+      if (hi < units::two_pi) check(hi);
+    }
+    check(c);
+  }
+  INFO(differ << " of " << n << " doubles differ");
+  CHECK(differ == 0);
+}

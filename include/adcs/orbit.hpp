@@ -60,6 +60,8 @@ class TwoBodyOrbit {
   double n_ = 0;    // rad/s
   double M0_ = 0;   // rad, mean anomaly at t = 0
   Mat3 D_i_pqw_;    // perifocal -> TEME
+  double p_ = 0;    // m, semi-latus rectum a (1 - e^2)
+  double k_ = 0;    // m/s, sqrt(mu / p): the perifocal velocity's scale
 };
 
 }  // namespace adcs

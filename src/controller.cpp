@@ -2,6 +2,8 @@
 #include "adcs/controller.hpp"
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <sstream>
 
 #include "adcs/error.hpp"
@@ -27,8 +29,17 @@ Vec3 propagate_direction_b(const Vec3& s, const Vec3& w_mean, double dt) {
 }
 
 double pointing_error(const Vec3& s_b) {
+  // A one-entry memo per thread, keyed on the vector's bits: a run asks for the angle of the same vector twice a
+  // step when the sensors are ideal (the law, then the metrics with the truth), and atan2 is the dearest part.
+  // The function is pure, so a hit returns exactly what the computation would.
+  thread_local double last_in[3] = {std::numeric_limits<double>::quiet_NaN(), 0, 0};  // NaN bits: no vector yet
+  thread_local double last_out = 0;
+  if (std::memcmp(last_in, s_b.data(), sizeof last_in) == 0) return last_out;
   const Vec3 c = Vec3::UnitX().cross(s_b);
-  return std::atan2(c.norm(), s_b.x());
+  const double theta = std::atan2(c.norm(), s_b.x());
+  std::memcpy(last_in, s_b.data(), sizeof last_in);
+  last_out = theta;
+  return theta;
 }
 
 SunPointingController::SunPointingController(const ControllerParams& c, const WheelParams& w,
@@ -71,7 +82,7 @@ Commands SunPointingController::compute(const SensorReadings& y, const MomentumC
   // Pointing error as a rotation vector: the axis x_hat x s_b turns +X toward the Sun.
   const Vec3 c = Vec3::UnitX().cross(y.s_b);
   const double sin_t = c.norm();
-  const double theta = std::atan2(sin_t, y.s_b.x());
+  const double theta = pointing_error(y.s_b);  // atan2(sin_t, s_x)
   out.point_err = theta;
   Vec3 e = Vec3::Zero();
   if (sin_t > 1e-12) {

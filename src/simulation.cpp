@@ -118,11 +118,13 @@ ModeParams resolved_modes(const Scenario& sc, const Environment& env) {
 }
 
 /// What reaches the actuators' limits: the commands, through the hardware's quantisation and noise when the
-/// scenario has them (wheel_model.hpp, coil_model.hpp), else exactly the commands.
-ActuatorCommands actuator_inputs(const Scenario& sc, const Commands& cmd, RandomStream& wheel_noise) {
+/// scenario has them (wheel_model.hpp, coil_model.hpp; `wheels`, `coils`: whether it has, asked once a run),
+/// else exactly the commands.
+ActuatorCommands actuator_inputs(const Scenario& sc, bool wheels, bool coils, const Commands& cmd,
+                                 RandomStream& wheel_noise) {
   ActuatorCommands a{cmd.tau_rw_b, cmd.m_mtq_b};
-  if (sc.wheel_imperfections.any()) a.tau_rw_b = wheel_command(sc.wheel_imperfections, a.tau_rw_b, wheel_noise);
-  if (sc.coil_imperfections.any()) a.m_mtq_b = coil_command(sc.coil_imperfections, a.m_mtq_b);
+  if (wheels) a.tau_rw_b = wheel_command(sc.wheel_imperfections, a.tau_rw_b, wheel_noise);
+  if (coils) a.m_mtq_b = coil_command(sc.coil_imperfections, a.m_mtq_b);
   // A magnetometer duty cycle switches the coils off for the first fraction f of each period: the plant gets the
   // period's mean dipole (1 - f) m (the torque's time profile inside the 0.1-s period is not resolved).
   const double f = sc.sensors.model == SensorModel::realistic ? sc.sensors.magnetometer.duty_off_fraction : 0.0;
@@ -219,6 +221,8 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
   const long env_every = sc.env_interval > 0 ? std::lround(sc.env_interval / sc.control_dt) : 1;
   EnvironmentStream env_stream(environment, sc.control_dt, n_steps, opt.environment_ahead, env_every);
   RunMetrics metrics(sc.control_dt, sc.wheels.Omega_max, env_stream.at(0).s_i);
+  const bool wheel_model = sc.wheel_imperfections.any(), coil_model = sc.coil_imperfections.any();
+  const bool disturbed = sc.disturbances.any();
 
   for (long k = 0;; ++k) {
     const double t = static_cast<double>(k) / rate;
@@ -238,14 +242,14 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
     // 3. flight software, held to the next sample; 4. the actuators' own limits, whatever it asked for
     const Commands cmd = ctrl.step(y);
     const ActuatorCommands act = apply_actuator_limits(
-        sc.wheels, sc.mtq, actuator_inputs(sc, cmd, wheel_noise), Omega, sc.control_dt);
+        sc.wheels, sc.mtq, actuator_inputs(sc, wheel_model, coil_model, cmd, wheel_noise), Omega, sc.control_dt);
     HeldInputs u;
     u.tau_rw_b = act.tau_rw_b;
     u.m_mtq_b = act.m_mtq_b;
     u.b_i = env.b_i;
     u.b_i_rate = (b_i_next - env.b_i) * rate;  // the field follows the orbit inside the period
     DisturbanceTorques dist;
-    if (sc.disturbances.any()) {
+    if (disturbed) {
       u.dist = &sc.disturbances;
       u.J_b = &sc.J_b;
       u.dist_env = disturbance_environment(env, env_next, rate);

@@ -9,7 +9,11 @@
 // 6. The law is continuous through theta = pi (no NaN) and still turns +X toward the Sun.
 // 7. Through the shadow (no Sun vector) the law flies the last measured s_b propagated with the gyro: at a
 //    constant rate it equals the closed-form rotation R(-w t) s_b(0); with no Sun seen yet it damps the rate.
+// 8. pointing_error's one-entry memo returns what the computation gives: repeats, a different vector, the
+//    signs of zero (atan2(0, -0) = pi, atan2(0, +0) = 0) and back, compared bit for bit with atan2(|x x s|, s_x).
 #include <catch2/catch.hpp>
+#include <cstring>
+#include <vector>
 #include <cmath>
 
 #include "adcs/controller.hpp"
@@ -134,4 +138,17 @@ TEST_CASE("with no Sun seen yet the law damps the rate and keeps unloading", "[c
   CHECK(cmd.point_err == -1);
   CHECK((cmd.u_b + c.kd * y.w_b_bi).norm() < 1e-15);           // u = -kd w
   CHECK((cmd.m_mtq_b - mtq_dipole(m, WheelParams{}.J_rw * y.Omega_rw, y.b_b)).norm() == 0);  // unloading on
+}
+
+TEST_CASE("pointing_error's memo returns what the computation gives", "[controller]") {
+  const auto direct = [](const Vec3& s) { return std::atan2(Vec3::UnitX().cross(s).norm(), s.x()); };
+  const std::vector<Vec3> seq = {Vec3(0.6, 0.8, 0),  Vec3(0.6, 0.8, 0), Vec3(0.6, 0, 0.8),   Vec3(+0.0, 0, 0),
+                                 Vec3(-0.0, 0, 0),   Vec3(-0.0, 0, 0),  Vec3(+0.0, 0, 0),   Vec3(0.6, 0.8, 0),
+                                 Vec3(-1, 1e-300, 0), Vec3(-1, 0, 1e-300)};
+  for (const Vec3& s : seq) {
+    const double a = pointing_error(s), b = direct(s);
+    CHECK(std::memcmp(&a, &b, sizeof a) == 0);
+  }
+  CHECK(pointing_error(Vec3(-0.0, 0, 0)) == units::pi);
+  CHECK(pointing_error(Vec3(+0.0, 0, 0)) == 0.0);
 }

@@ -372,7 +372,7 @@ TEST_CASE("sunsim propagate: the worked example through the CLI", "[orbit][cli]"
 }
 #endif
 
-TEST_CASE("the sign of sin M is that of M <= pi over [0 2 pi)", "[orbit]") {
+TEST_CASE("the sign of sin M is that of M <= pi from 0 to 2 pi", "[orbit]") {
   // solve_kepler's starting guess takes sign(sin M) from M <= pi (no sine): the same answer at every double of
   // [0, 2 pi), checked on a grid and on the 200 000 doubles on each side of 0, pi and the top of the range.
   long differ = 0, n = 0;

@@ -32,13 +32,16 @@ double pointing_error(const Vec3& s_b) {
   // A one-entry memo per thread, keyed on the vector's bits: a run asks for the angle of the same vector twice a
   // step when the sensors are ideal (the law, then the metrics with the truth), and atan2 is the dearest part.
   // The function is pure, so a hit returns exactly what the computation would.
-  thread_local double last_in[3] = {std::numeric_limits<double>::quiet_NaN(), 0, 0};  // NaN bits: no vector yet
-  thread_local double last_out = 0;
-  if (std::memcmp(last_in, s_b.data(), sizeof last_in) == 0) return last_out;
+  // (`have`: no bit pattern may serve as "nothing yet", since any can be an input: (NaN, 0, 0) was one.)
+  thread_local bool have = false;
+  thread_local double last_in[3];
+  thread_local double last_out;
+  if (have && std::memcmp(last_in, s_b.data(), sizeof last_in) == 0) return last_out;
   const Vec3 c = Vec3::UnitX().cross(s_b);
   const double theta = std::atan2(c.norm(), s_b.x());
   std::memcpy(last_in, s_b.data(), sizeof last_in);
   last_out = theta;
+  have = true;
   return theta;
 }
 

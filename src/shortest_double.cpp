@@ -141,7 +141,7 @@ inline void write8(char* p, std::uint32_t v) {
 
 }  // namespace
 
-char* write_shortest(char* out, double x) noexcept {
+char* write_shortest(char* out, double x) {
   std::uint64_t bits;
   std::memcpy(&bits, &x, sizeof bits);
   const int be = static_cast<int>((bits >> 52) & 0x7ff);

@@ -13,6 +13,8 @@
 //    signs of zero (atan2(0, -0) = pi, atan2(0, +0) = 0) and back, compared bit for bit with atan2(|x x s|, s_x).
 #include <catch2/catch.hpp>
 #include <cstring>
+#include <limits>
+#include <thread>
 #include <vector>
 #include <cmath>
 
@@ -151,4 +153,8 @@ TEST_CASE("pointing_error's memo returns what the computation gives", "[controll
   }
   CHECK(pointing_error(Vec3(-0.0, 0, 0)) == units::pi);
   CHECK(pointing_error(Vec3(+0.0, 0, 0)) == 0.0);
+  // A thread's first call with any vector computes it, (NaN, 0, 0) included (a review found 0 returned there).
+  double first = 0;
+  std::thread([&] { first = pointing_error(Vec3(std::numeric_limits<double>::quiet_NaN(), 0, 0)); }).join();
+  CHECK(std::isnan(first));
 }

@@ -51,7 +51,8 @@ TEST_CASE("fmod_exact gives the bits of std::fmod", "[remainder]") {
   }
   const double inf = std::numeric_limits<double>::infinity();
   for (double x : {0.0, -0.0, 5e-324, -5e-324, inf, -inf, std::numeric_limits<double>::quiet_NaN(), 1e300})
-    for (double y : {units::two_pi, 5e-324, 1e-300}) check(x, y);
+    for (double y : {units::two_pi, 5e-324, 1e-300, inf}) check(x, y);
+  for (double x : {1.0, -1.0, 0.0, -0.0, 1e308}) check(x, inf);  // fmod(x, inf) = x (a review found NaN here)
   INFO(differ << " of " << n << " differ");
   CHECK(differ == 0);
 }

@@ -14,8 +14,10 @@ namespace adcs {
 /// Maximum characters write_shortest writes ("-2.2250738585072014e-308" is 24).
 constexpr int shortest_double_max_chars = 24;
 
-/// Writes the shortest round-trip text of x at out (room for shortest_double_max_chars needed) and returns one
-/// past its last character. Not null-terminated. Infinities and NaNs are written as std::to_chars writes them.
-char* write_shortest(char* out, double x) noexcept;
+/// Writes the shortest round-trip text of x at out and returns one past its last character. Not null-terminated.
+/// out must have room for shortest_double_max_chars: all of them may be written (the text is built in a scratch
+/// buffer and copied with one fixed-size copy), unlike std::to_chars's [first, last). Infinities and NaNs are
+/// written as std::to_chars writes them. The table's first use allocates (std::bad_alloc is possible once).
+char* write_shortest(char* out, double x);
 
 }  // namespace adcs

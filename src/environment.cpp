@@ -209,11 +209,19 @@ EnvironmentStream::EnvironmentStream(const Environment& env, double dt, long n, 
       lagrange_weights(static_cast<double>(o) / static_cast<double>(every_), weights_[static_cast<std::size_t>(o)].data());
   }
   cur_ = compute(0);
-  if (ahead_ && n_ >= block_start(1)) next_ = std::async(std::launch::async, &EnvironmentStream::compute, this, 1);
+  if (ahead_) launch_ahead();
 }
 
 EnvironmentStream::~EnvironmentStream() {
-  if (next_.valid()) next_.wait();
+  for (auto& f : next_)
+    if (f.valid()) f.wait();
+}
+
+void EnvironmentStream::launch_ahead() {
+  while (static_cast<long>(next_.size()) < blocks_ahead && block_start(launched_ + 1) <= n_) {
+    ++launched_;
+    next_.push_back(std::async(std::launch::async, &EnvironmentStream::compute, this, launched_));
+  }
 }
 
 const EnvironmentSample& EnvironmentStream::at(long k) {
@@ -225,9 +233,9 @@ const EnvironmentSample& EnvironmentStream::at(long k) {
       cur_ = compute(cur_block_);
       continue;
     }
-    cur_ = next_.get();  // rethrows what the worker threw
-    if (block_start(cur_block_ + 1) <= n_)
-      next_ = std::async(std::launch::async, &EnvironmentStream::compute, this, cur_block_ + 1);
+    cur_ = next_.front().get();  // rethrows what the worker threw (the blocks in order: the first failure first)
+    next_.pop_front();
+    launch_ahead();
   }
   return cur_[static_cast<std::size_t>(k - cur_start_)];
 }

@@ -10,6 +10,7 @@
 //   whichever thread computes them.
 #pragma once
 #include <array>
+#include <deque>
 #include <future>
 #include <memory>
 #include <string>
@@ -105,6 +106,14 @@ class EnvironmentStream {
  public:
   static constexpr long block = 4096;
   static constexpr long first_block = 256;
+  /// Blocks computed ahead at once, each on its own thread (ahead = true). The environment is a function of t
+  /// alone, so blocks are independent and the values the same bits however many are in flight; the exact one
+  /// costs more per sample than the main thread's step, and with one block ahead the main thread waited on it
+  /// with a core idle. 24-h case4000, process wall on 2 cores (medians of 7, side by side): 1 block ahead
+  /// 0.86 s, 2: 0.66 s, 3: 0.61 s, 4: 0.59 s; peak memory 15.6 / 19.6 / 23.7 / 26.7 MB (a block is 4096
+  /// samples of ~230 bytes, and each thread has its allocator arena), whatever the run's duration. Three: most
+  /// of the gain, five threads at most in a run.
+  static constexpr int blocks_ahead = 3;
   /// The first sample of block b: 0, 256, 768, 1792, 3840, then 4096 apart.
   static long block_start(long b);
   /// every > 1: only every `every`-th sample is exact (at_many); the ones between are interpolated: a cubic
@@ -121,6 +130,7 @@ class EnvironmentStream {
 
  private:
   std::vector<EnvironmentSample> compute(long b) const;
+  void launch_ahead();  // keeps blocks_ahead blocks in flight (ahead_)
   std::vector<EnvironmentSample> interpolate(long k0, long k1) const;  // samples [k0, k1) with every_ > 1
   static void lagrange_weights(double x, double* w);                  // at x for the nodes 0, 1, 2, 3
   const Environment& env_;
@@ -132,7 +142,8 @@ class EnvironmentStream {
   long cur_block_ = 0;
   long cur_start_ = 0, cur_end_ = first_block;  // the samples [cur_start_, cur_end_) of cur_
   std::vector<EnvironmentSample> cur_;
-  std::future<std::vector<EnvironmentSample>> next_;
+  std::deque<std::future<std::vector<EnvironmentSample>>> next_;  // blocks cur_block_ + 1, + 2, ...
+  long launched_ = 0;                                             // the last block launched
 };
 
 }  // namespace adcs

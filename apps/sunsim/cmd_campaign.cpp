@@ -331,7 +331,7 @@ void add_campaign_command(CLI::App& app, Context& ctx) {
   sub->add_option("--cpus-per-task", o->cpus_per_task, "With --emit-slurm: CPUs (= --jobs) of each task (default 2)");
   sub->add_option("--sunsim", o->sunsim_path, "With --emit-slurm: the sunsim the nodes run (default: this one)");
   sub->add_flag("--environment-thread", o->environment_thread,
-                "Each case computes its environment ahead on a second thread, as `sunsim run` does (default: one "
+                "Each case computes its environment ahead on threads of its own, as `sunsim run` does (default: one "
                 "thread per case, measured faster with every core busy)");
   o->merge_sub = sub->add_subcommand(
       "merge", "Combine the shards' journals in DIR into the campaign's outputs there (as --merge -o DIR); needs "

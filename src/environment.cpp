@@ -272,6 +272,7 @@ std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) 
   for (std::size_t i = 0; i < tk.size(); ++i) tk[i] = static_cast<double>((j0 + static_cast<long>(i)) * every_) * dt_;
   std::vector<EnvironmentSample> knots(tk.size());
   env_.at_many(tk.data(), tk.size(), knots.data());
+  const bool fixed_sun = env_.settings().sun_model == SunModel::fixed_at_epoch;  // constant: copied, not interpolated
   for (std::size_t i = 0; i < n; ++i) {
     const long k = k0 + static_cast<long>(i);
     if (k % every_ == 0) {  // a knot: exact
@@ -282,22 +283,27 @@ std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) 
     const EnvironmentSample* e = &knots[static_cast<std::size_t>(s0 - j0)];
     const double* w = weights_[static_cast<std::size_t>(k - s0 * every_)].data();
     EnvironmentSample& o = out[i];
-    o.orbit.r_i = o.orbit.v_i = o.b_i = o.s_i = Vec3::Zero();
+    o.orbit.r_i = o.orbit.v_i = o.b_i = Vec3::Zero();
     o.D_e_i.setZero();
-    o.sun_distance = o.density = 0;
+    o.density = 0;
     for (long a = 0; a < 4; ++a) {
       o.orbit.r_i += w[a] * e[a].orbit.r_i;
       o.orbit.v_i += w[a] * e[a].orbit.v_i;
       o.b_i += w[a] * e[a].b_i;
-      o.s_i += w[a] * e[a].s_i;
       o.D_e_i += w[a] * e[a].D_e_i;
-      o.sun_distance += w[a] * e[a].sun_distance;
       o.density += w[a] * e[a].density;
     }
-    o.s_i.normalize();
-    if (env_.settings().sun_model == SunModel::fixed_at_epoch) {  // constant: copied (the weights sum to 1 to rounding)
+    if (fixed_sun) {  // the weights sum to 1 only to rounding: a constant is copied
       o.s_i = e[0].s_i;
       o.sun_distance = e[0].sun_distance;
+    } else {
+      o.s_i = Vec3::Zero();
+      o.sun_distance = 0;
+      for (long a = 0; a < 4; ++a) {
+        o.s_i += w[a] * e[a].s_i;
+        o.sun_distance += w[a] * e[a].sun_distance;
+      }
+      o.s_i.normalize();
     }
     o.orbit.nu = o.orbit.E = o.orbit.M = std::numeric_limits<double>::quiet_NaN();
     o.anomalies_pending = true;

@@ -1,14 +1,13 @@
 // output.cpp — atomic files and the streamed CSV writer (see output.hpp).
 #include "adcs/output.hpp"
 
-#include "adcs/shortest_double.hpp"
-
 #include <cerrno>
 #include <array>
 #include <charconv>
 #include <cstring>
 
 #include "adcs/error.hpp"
+#include "adcs/shortest_double.hpp"
 #include "adcs/units.hpp"
 
 namespace adcs {

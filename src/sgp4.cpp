@@ -16,8 +16,8 @@
 #include <string>
 
 #include "adcs/error.hpp"
-#include "adcs/remainder.hpp"
 #include "adcs/orbit.hpp"
+#include "adcs/remainder.hpp"
 #include "adcs/units.hpp"
 
 namespace adcs {

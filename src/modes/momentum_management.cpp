@@ -59,9 +59,7 @@ MomentumCommand manage_momentum(const ModeParams& p, const WheelParams& w, const
       const double psi_star = (std::floor(psi / (pi / 2)) + 0.5) * (pi / 2);
       const double delta = psi - psi_star;  // in [-pi/4, pi/4]
       const double u = std::fmax(-1.0, std::fmin(1.0, delta / roll_band));
-      // for the coils, a roll whose own momentum (s.J s) w stays below a tenth of |H|: the wheels hold it too
-      const double rate = p.roll_rate;
-      mm.w_extra_b = rate * u * s;
+      mm.w_extra_b = p.roll_rate * u * s;
     }
   }
   return mm;

@@ -7,7 +7,10 @@
 // each; the median is reported. A checksum of all results keeps the compiler from removing the work.
 // Then the batched form the run uses (field_ned_nT_batch over blocks of 4096 points whose dates advance as a
 // run's samples do, from 2022.42, with the sines and cosines given), per kernel this CPU runs, beside the
-// single-point form with the same inputs (field_ned_nT from sines and cosines), and their ratio.
+// single-point form with the same inputs (field_ned_nT from sines and cosines), and their ratio; and the single
+// point's two implementations with the same inputs (field_ned_nT with a forced Kernel: the reference, i.e. the
+// previous single-point code, beside the vectorised one, AVX2), interleaved repeat by repeat so that a change of
+// the machine's load hits both alike.
 // Targets (issue 15): single point <= 0.20 us, batched (amortised) <= 0.08 us per evaluation.
 // Output: a table, then one machine-readable line `BENCH igrf_us_per_eval=... ...`.
 #include <algorithm>
@@ -128,6 +131,34 @@ int main() {
     };
   };
   const Timing t_single = time_median(repeats, n, single_trig);
+  // The single point's variants, the repeats of each interleaved.
+  auto single_kernel = [&](Kernel k) {
+    return [&, k](std::size_t count) {
+      double acc = 0;
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t j = i % n_points;
+        const adcs::Vec3 b = model.field_ned_nT(year[j], sin_lat[j], cos_lat[j], sin_lon[j], cos_lon[j], h[j], k);
+        acc += b.x() + 1e-3 * b.y() + 1e-6 * b.z();
+      }
+      checksum += acc;
+    };
+  };
+  struct PointRow {
+    const char* name;
+    Kernel kernel;
+  };
+  std::vector<PointRow> point_rows = {{"field_ned_nT, reference (previous code)", Kernel::scalar}};
+  if (adcs::IgrfModel::kernel_available(Kernel::avx2))
+    point_rows.push_back({"field_ned_nT, vectorised (avx2)", Kernel::avx2});
+  std::vector<std::vector<double>> point_us(point_rows.size());
+  for (int r = 0; r < repeats; ++r)
+    for (std::size_t v = 0; v < point_rows.size(); ++v)
+      point_us[v].push_back(time_median(1, n, single_kernel(point_rows[v].kernel)).us_per_eval);
+  std::vector<Timing> t_point;
+  for (std::vector<double>& us : point_us) {
+    std::sort(us.begin(), us.end());
+    t_point.push_back(Timing{us[us.size() / 2], 1e6 / us[us.size() / 2], us.front()});
+  }
   struct KernelRow {
     const char* name;
     Kernel kernel;
@@ -156,16 +187,21 @@ int main() {
   row("synth (validated, degrees), 2022.42", t_synth);
   row("field_ned_nT, 1950.0 (degree-10 interval)", t_deg10);
   row("field_ned_nT, sines and cosines given", t_single);
+  for (std::size_t v = 0; v < point_rows.size(); ++v) row(point_rows[v].name, t_point[v]);
   for (const auto& [name, t] : t_batch) row(name, t);
   const double batch_us = t_batch.front().second.us_per_eval;
   std::printf("batched (automatic = %s) against the single point with the same inputs: %.2fx faster\n", chosen,
               t_single.us_per_eval / batch_us);
+  std::printf("single point: the vectorised one (as field_ned_nT runs it) against the reference: %.2fx faster\n",
+              t_point.front().us_per_eval / t_point.back().us_per_eval);
   std::printf("checksum %.17g\n", checksum);
   std::printf("BENCH igrf_us_per_eval=%.4f igrf_evals_per_s=%.4g igrf_us_per_eval_best=%.4f "
               "igrf_synth_us_per_eval=%.4f igrf_deg10_us_per_eval=%.4f igrf_single_trig_us_per_eval=%.4f "
               "igrf_batch_us_per_eval=%.4f igrf_batch_kernel=%s igrf_batch_speedup=%.2f "
-              "target_single_us_per_eval=0.20 target_batch_us_per_eval=0.08\n",
+              "target_single_us_per_eval=0.20 target_batch_us_per_eval=0.08 igrf_single_reference_us_per_eval=%.4f "
+              "igrf_single_vectorised_us_per_eval=%.4f\n",
               t_hot.us_per_eval, t_hot.evals_per_s, t_hot.us_best, t_synth.us_per_eval, t_deg10.us_per_eval,
-              t_single.us_per_eval, batch_us, chosen, t_single.us_per_eval / batch_us);
+              t_single.us_per_eval, batch_us, chosen, t_single.us_per_eval / batch_us, t_point.front().us_per_eval,
+              t_point.back().us_per_eval);
   return 0;
 }

@@ -259,6 +259,23 @@ IgrfModel IgrfModel::parse(const std::string& table, const std::string& path) {
     }
     model.deriv_0_[n] = std::sqrt(0.5 * n * (n + 1));
   }
+  // The same factors and coefficients in the vectorised single point's layouts (igrf.hpp).
+  for (int n = 1; n <= degree_capacity; ++n)
+    for (int m = 1; m < n; ++m) {
+      model.sq_a_[n * sq_cols + m - 1] = model.rec_a_[slot(n, m)];
+      model.sq_b_[n * sq_cols + m - 1] = model.rec_b_[slot(n, m)];
+      model.sq_e_[n * sq_cols + m - 1] = model.deriv_e_[slot(n, m)];
+    }
+  model.pairs_.assign(n_epochs * 2 * pair_stride, 0.0);
+  for (std::size_t i = 0; i < n_epochs; ++i)
+    for (int k = 0; k < slot_count; ++k) {
+      const Coef& c = model.coef_[i * slot_count + k];
+      double* gh = model.pairs_.data() + i * 2 * pair_stride + 2 * k;
+      gh[0] = c.g;
+      gh[1] = c.h;
+      gh[pair_stride] = c.dg;
+      gh[pair_stride + 1] = c.dh;
+    }
   return model;
 }
 
@@ -397,14 +414,6 @@ Vec3 IgrfModel::field_ned_nT(double year_dec, const Geodetic& p) const {
   return field_ned_nT(year_dec, std::sin(p.lat), std::cos(p.lat), std::sin(p.lon), std::cos(p.lon), p.h);
 }
 
-Vec3 IgrfModel::field_ned_nT(double year_dec, double sin_lat, double cos_lat, double sin_lon, double cos_lon,
-                             double h_m) const {
-  const std::size_t iv = interval_at(year_dec);
-  // colatitude = pi/2 - lat: sin(colat) = cos(lat), cos(colat) = sin(lat)
-  const IgrfField b =
-      eval_geodetic<false>(iv, year_dec - epochs_[iv], units::m_to_km(h_m), cos_lat, sin_lat, cos_lon, sin_lon);
-  return Vec3(b.x, b.y, b.z);
-}
 
 // --- the batched form ---------------------------------------------------------------------------------------
 // SIMD across points: each lane of a W-wide vector holds one point and does, operation for operation, what the
@@ -586,6 +595,197 @@ void IgrfModel::batch_avx512(std::size_t count, const Points& p, Vec3* b_n_nT) c
   batch_portable(count, p, b_n_nT);  // never chosen: kernel_available(avx512) is false here
 }
 #endif
+
+// --- the vectorised single point ------------------------------------------------------------------------------
+// field_ned_nT evaluates one point with the operations of eval_geodetic<false> (the reference, kept above for
+// synth and as Kernel::scalar) on every output, bit for bit, but fewer instructions:
+//   * the Legendre recurrence of row n is linear per order m and independent across m, so it is computed four
+//     orders at a time (P~_n^m for m = 1 .. n in a square layout, column m - 1; P_n^0 and the diagonal P~_n^n,
+//     which have recurrences of their own, are computed apart and the diagonal put in its lane);
+//   * the terms of the sums (g, h products) are computed two orders at a time, (g_m, h_m, g_m+1, h_m+1), and
+//     added to the (g, h) pair accumulators one order after the other, m = 1 .. n, as the reference adds them.
+// The recurrence's lanes beyond the row (m >= n) have zero factors, so they hold zeros; a lane that the
+// reference fills from another slot times a zero factor (rec_b = 0 for m = n - 1) may hold a zero of the other
+// sign, which changes no sum (an accumulator starting at +0 never becomes -0, and x + (+-0) = x otherwise).
+// No fused multiply-add (-ffp-contract=off, and the AVX2 target has no FMA). Compiled for AVX2 only (point_avx2,
+// chosen at run time as the batched kernels are); a CPU without AVX2 runs the reference.
+
+#if SUNSIM_IGRF_LANES
+#define SUNSIM_IGRF_LD4(v, p) std::memcpy(&(v), (p), 4 * sizeof(double))
+template <int Variant>
+SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_vectorised(std::size_t iv, double dt, double alt_km, double st0,
+                                                    double ct0, double cl, double sl) const {
+  using V4 = LanesOf<4>::type;
+  using V2 = LanesOf<2>::type;
+  typedef long long I4 __attribute__((vector_size(32)));
+  // eval_geodetic: geodetic -> geocentric [2], verbatim.
+  const double one = a2 * st0 * st0;
+  const double two = b2 * ct0 * ct0;
+  const double three = one + two;
+  const double rho = std::sqrt(three);
+  const double r = std::sqrt(alt_km * (alt_km + 2.0 * rho) + (a2 * one + b2 * two) / three);
+  const double cd = (alt_km + rho) / r;
+  const double sd = (a2 - b2) / rho * ct0 * st0 / r;
+  const double ct = ct0 * cd - st0 * sd;  // geocentric colatitude
+  const double st = st0 * cd + ct0 * sd;
+
+  // sum_geocentric<false>(iv, dt, r, st, ct, cl, sl), the same operations.
+  constexpr int nmax = degree_capacity;
+  alignas(32) double cs[2 * slots + 2];   // (cos m phi, sin m phi), and a zero pair for m = nmax + 1
+  alignas(32) double mcs[2 * slots + 2];  // (m sin m phi, -m cos m phi), idem
+  cs[0] = 1.0;
+  cs[1] = 0.0;
+  mcs[0] = mcs[1] = 0.0;
+  for (int m = 1; m <= nmax; ++m) {
+    cs[2 * m] = cs[2 * m - 2] * cl - cs[2 * m - 1] * sl;
+    cs[2 * m + 1] = cs[2 * m - 1] * cl + cs[2 * m - 2] * sl;
+    mcs[2 * m] = m * cs[2 * m + 1];
+    mcs[2 * m + 1] = -m * cs[2 * m];
+  }
+  cs[2 * slots] = cs[2 * slots + 1] = mcs[2 * slots] = mcs[2 * slots + 1] = 0.0;
+  const double* const gh = pairs_.data() + iv * 2 * pair_stride;  // (g, h) per slot
+  const double* const dgh = gh + pair_stride;                     // (dg, dh) per slot
+  // P_n^0 and the diagonal P~_n^n.
+  double p0[nmax + 1], diag[nmax + 1];
+  p0[0] = 1.0;
+  diag[0] = 0.0;
+  diag[1] = 1.0;
+  SUNSIM_IGRF_UNROLL
+  for (int n = 1; n <= nmax; ++n) {
+    const int k0 = slot(n, 0);
+    p0[n] = rec_a_[k0] * ct * p0[n - 1] - rec_b_[k0] * p0[n >= 2 ? n - 2 : 0];
+    if (n >= 2) diag[n] = rec_a_[k0 + n] * st * diag[n - 1];
+  }
+  // P~_n^m, m >= 1: row n, chunk c holds m = 4c + 1 .. 4c + 4. The chunks a row reads before they are computed
+  // (rows 4c - 1 and 4c of chunk c) are zeros.
+  const V4 zero = {};
+  V4 pt[nmax + 1][4];
+  pt[0][0] = zero;
+  pt[1][0] = zero;
+  pt[1][0][0] = 1.0;  // P~_1^1
+  for (int c = 1; c < 4; ++c) pt[4 * c - 1][c] = pt[4 * c][c] = zero;
+  const double ratio = reference_radius_km / r;
+  double rr = ratio * ratio;
+  double x = 0, y = 0, z = 0;
+  SUNSIM_IGRF_UNROLL
+  for (int n = 1; n <= nmax; ++n) {
+    V4 ep[4];  // deriv_e * P~_{n-1}^m
+    if (n >= 2) {
+      SUNSIM_IGRF_UNROLL
+      for (int c = 0; c <= (n - 1) / 4; ++c) {
+        V4 a, b, e;
+        SUNSIM_IGRF_LD4(a, sq_a_.data() + n * sq_cols + 4 * c);
+        SUNSIM_IGRF_LD4(b, sq_b_.data() + n * sq_cols + 4 * c);
+        SUNSIM_IGRF_LD4(e, sq_e_.data() + n * sq_cols + 4 * c);
+        const V4 p1 = pt[n - 1][c];
+        V4 pk = a * ct * p1 - b * pt[n - 2][c];
+        if (c == (n - 1) / 4) pk[(n - 1) % 4] = diag[n];
+        pt[n][c] = pk;
+        ep[c] = e * p1;
+      }
+    }
+    V2 s = {0.0, 0.0}, east = {0.0, 0.0}, w = {0.0, 0.0};  // S, the east sum and W (g, h parts)
+    SUNSIM_IGRF_UNROLL
+    for (int q = 0; 2 * q + 1 <= n; ++q) {  // orders m and m + 1
+      const int m = 2 * q + 1;
+      const int k = slot(n, m);
+      const V4 pv = pt[n][q / 2];
+      const V4 pkd = q % 2 ? __builtin_shuffle(pv, I4{2, 2, 3, 3}) : __builtin_shuffle(pv, I4{0, 0, 1, 1});
+      V4 g, dg, csv, mcv;
+      SUNSIM_IGRF_LD4(g, gh + 2 * k);
+      SUNSIM_IGRF_LD4(dg, dgh + 2 * k);
+      SUNSIM_IGRF_LD4(csv, cs + 2 * m);
+      SUNSIM_IGRF_LD4(mcv, mcs + 2 * m);
+      const V4 ghv = g + dt * dg;  // [1, Eq. 2]
+      const V4 ghc = ghv * csv;
+      const V4 ts = ghc * pkd;
+      const V4 te = ghv * mcv * pkd;
+      s += V2{ts[0], ts[1]};
+      east += V2{te[0], te[1]};
+      if (m < n) {
+        const V4 ev = ep[q / 2];
+        const V4 epd = q % 2 ? __builtin_shuffle(ev, I4{2, 2, 3, 3}) : __builtin_shuffle(ev, I4{0, 0, 1, 1});
+        const V4 tw = ghc * epd;
+        w += V2{tw[0], tw[1]};
+        if (m + 1 < n) w += V2{tw[2], tw[3]};
+      }
+      if (m + 1 <= n) {
+        s += V2{ts[2], ts[3]};
+        east += V2{te[2], te[3]};
+      }
+    }
+    const double s_n = s[0] + s[1];
+    const int k0 = slot(n, 0);
+    const double g0 = gh[2 * k0] + dt * dgh[2 * k0];
+    const double xn = n * ct * s_n - (w[0] + w[1]) - g0 * deriv_0_[n] * st * pt[n][0][0];
+    const double zn = g0 * p0[n] + st * s_n;
+    rr *= ratio;  // (a/r)^(n+2)
+    x += rr * xn;
+    y += rr * (east[0] + east[1]);
+    z -= rr * (n + 1) * zn;
+  }
+  return Vec3(x * cd + z * sd, y, z * cd - x * sd);  // back to the geodetic frame [2]
+}
+#undef SUNSIM_IGRF_LD4
+#endif
+
+#if SUNSIM_IGRF_LANES && SUNSIM_IGRF_AVX2
+// AVX2 (no FMA), chosen at run time. Compiled for the baseline instruction set (SSE2) the same code is slower
+// than the reference (the 4-wide shuffles), so a CPU without AVX2 runs the reference.
+__attribute__((target("avx2"))) Vec3 IgrfModel::point_avx2(std::size_t iv, double dt, double alt_km, double st,
+                                                           double ct, double cl, double sl) const {
+  return point_vectorised<1>(iv, dt, alt_km, st, ct, cl, sl);
+}
+#define SUNSIM_IGRF_POINT_AVX2 1
+#else
+Vec3 IgrfModel::point_avx2(std::size_t iv, double dt, double alt_km, double st, double ct, double cl,
+                           double sl) const {  // never chosen: kernel_available(avx2) is false here
+  const IgrfField b = eval_geodetic<false>(iv, dt, alt_km, st, ct, cl, sl);
+  return Vec3(b.x, b.y, b.z);
+}
+#define SUNSIM_IGRF_POINT_AVX2 0
+#endif
+
+namespace {
+#if SUNSIM_IGRF_POINT_AVX2
+// Read once at start-up (a call before this initialiser runs takes the reference: the same bits).
+const bool point_uses_avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2") != 0);
+#else
+const bool point_uses_avx2 = false;
+#endif
+}  // namespace
+
+Vec3 IgrfModel::field_ned_nT(double year_dec, double sin_lat, double cos_lat, double sin_lon, double cos_lon,
+                             double h_m) const {
+  const std::size_t iv = interval_at(year_dec);
+  // colatitude = pi/2 - lat: sin(colat) = cos(lat), cos(colat) = sin(lat)
+  const double dt = year_dec - epochs_[iv];
+  const double alt_km = units::m_to_km(h_m);
+  if (point_uses_avx2) return point_avx2(iv, dt, alt_km, cos_lat, sin_lat, cos_lon, sin_lon);
+  const IgrfField b = eval_geodetic<false>(iv, dt, alt_km, cos_lat, sin_lat, cos_lon, sin_lon);
+  return Vec3(b.x, b.y, b.z);
+}
+
+Vec3 IgrfModel::field_ned_nT(double year_dec, double sin_lat, double cos_lat, double sin_lon, double cos_lon,
+                             double h_m, Kernel kernel) const {
+  const std::size_t iv = interval_at(year_dec);
+  const double dt = year_dec - epochs_[iv];
+  const double alt_km = units::m_to_km(h_m);
+  switch (kernel) {
+    case Kernel::scalar:
+    case Kernel::portable: {  // the reference: the single-point code before the vectorised one
+      const IgrfField b = eval_geodetic<false>(iv, dt, alt_km, cos_lat, sin_lat, cos_lon, sin_lon);
+      return Vec3(b.x, b.y, b.z);
+    }
+    case Kernel::avx2:
+    case Kernel::avx512:
+      if (!kernel_available(Kernel::avx2))
+        throw ConfigError("igrf: kernel avx2 forced on a CPU without AVX2; allowed here: scalar, portable");
+      return point_avx2(iv, dt, alt_km, cos_lat, sin_lat, cos_lon, sin_lon);
+    default:
+      return field_ned_nT(year_dec, sin_lat, cos_lat, sin_lon, cos_lon, h_m);
+  }
+}
 
 bool IgrfModel::kernel_available(Kernel kernel) {
   if (kernel != Kernel::avx2 && kernel != Kernel::avx512) return true;

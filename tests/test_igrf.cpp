@@ -12,12 +12,17 @@
 // 8. field_ned_nT_batch (the batched, SIMD form) equals field_ned_nT bit for bit on every kernel this CPU runs
 //    (scalar, portable, avx2, avx512, automatic): 100 000 random points along dates 1995-2030, 20 000 with random dates
 //    (groups across epochs), the poles exactly, and the inputs of the 212 official reference vectors.
+// 9. The vectorised single point (field_ned_nT: default, automatic, avx2) equals the previous
+//    single-point code (Kernel::scalar, kept verbatim) bit for bit (memcmp): 10^6 random points of IGRF-13 and
+//    200 000 of IGRF-14 over each table's whole date range, heights 0-2000 km, plus the poles and the equator
+//    exactly, every epoch and the range's ends.
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -653,5 +658,97 @@ TEST_CASE("igrf: the sunsim igrf calculator (real binary)", "[igrf]") {
     const Run r = run_binary("igrf --coeffs /nonexistent/table.txt", "2022.5 1 400 45 10\n");
     CHECK(r.status == 4);
     CHECK_THAT(r.output, Catch::Contains("/nonexistent/table.txt"));
+  }
+}
+
+namespace {
+
+/// Points of field_ned_nT whose result differs in any bit (memcmp of the three doubles) from the reference's
+/// (Kernel::scalar: the single-point code as it was before the vectorised one, kept verbatim in igrf.cpp as
+/// eval_geodetic<false> and sum_geocentric<false>, the code synth runs), for each forced variant and the default.
+struct PointCheck {
+  std::vector<IgrfModel::Kernel> kernels;  // besides the default overload
+  long points = 0;
+  std::vector<long> bad;  // per kernel, then the default overload last
+  void run(const IgrfModel& model, double y, double sl, double cl, double so, double co, double h) {
+    ++points;
+    const adcs::Vec3 ref = model.field_ned_nT(y, sl, cl, so, co, h, IgrfModel::Kernel::scalar);
+    for (std::size_t i = 0; i <= kernels.size(); ++i) {
+      const adcs::Vec3 got = i < kernels.size() ? model.field_ned_nT(y, sl, cl, so, co, h, kernels[i])
+                                                : model.field_ned_nT(y, sl, cl, so, co, h);
+      if (std::memcmp(got.data(), ref.data(), 3 * sizeof(double)) != 0) {
+        if (bad[i] < 3)
+          UNSCOPED_INFO("variant " << i << " year " << y << " sin_lat " << sl << " cos_lat " << cl << " sin_lon "
+                                   << so << " cos_lon " << co << " h " << h << ": (" << got.transpose()
+                                   << ") != reference (" << ref.transpose() << ")");
+        ++bad[i];
+      }
+    }
+  }
+};
+
+}  // namespace
+
+TEST_CASE("igrf: the vectorised field_ned_nT equals the previous single-point code bit for bit on 10^6 points",
+          "[igrf]") {
+  // Numbers: the reference is the previous code itself (Kernel::scalar). Tolerance none: memcmp of the doubles
+  // (the sign of a zero and every last bit): the vectorised code does each output's operations in the same
+  // order, without fused multiply-adds.
+  using K = IgrfModel::Kernel;
+  PointCheck check;
+  check.kernels = {K::automatic, K::portable};
+  if (IgrfModel::kernel_available(K::avx2))
+    check.kernels.push_back(K::avx2);
+  else
+    WARN("this CPU has no AVX2: the avx2 variant of field_ned_nT is not tested here");
+  check.bad.assign(check.kernels.size() + 1, 0);
+  std::mt19937_64 rng(0x1A2B3C4D5E6F7788ull);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double pi = 3.14159265358979323846;
+
+  for (const std::string& path : {igrf13_path, igrf14_path}) {
+    const IgrfModel model = IgrfModel::load(path);
+    const double y0 = model.first_epoch(), y1 = model.max_date();
+    const long n_random = path == igrf13_path ? 1000000 : 200000;
+    // (a) random points: any date of the table's range (degree-10 and degree-13 intervals, the SV after the
+    // last epoch), latitude uniform over the sphere, any longitude, heights 0-2000 km.
+    for (long i = 0; i < n_random; ++i) {
+      const double y = y0 + (y1 - y0) * u(rng);
+      const double lat = std::asin(2.0 * u(rng) - 1.0), lon = (2.0 * u(rng) - 1.0) * pi;
+      const double h = 2000e3 * u(rng);
+      check.run(model, y, std::sin(lat), std::cos(lat), std::sin(lon), std::cos(lon), h);
+    }
+    // (b) special points: the poles and the equator exactly, the meridians 0 and 180 deg exactly, heights 0 and
+    // 2000 km and a few outside (below the ellipsoid, GEO), every epoch, the range's ends and just below epochs.
+    std::vector<double> dates = {y0, y1, model.sv_end(), 2022.42};
+    for (const double e : model.epochs()) {
+      dates.push_back(e);
+      dates.push_back(std::nextafter(e, 0.0));
+    }
+    const double lats[][2] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {std::sin(1e-9), std::cos(1e-9)},
+                              {std::sin(pi / 2 - 1e-9), std::cos(pi / 2 - 1e-9)}, {-0.0, 1.0}};
+    const double lons[][2] = {{0.0, 1.0}, {0.0, -1.0}, {1.0, 0.0}, {-1.0, 0.0}, {std::sin(2.0), std::cos(2.0)}};
+    const double heights[] = {0.0, 2000e3, 400e3, -500.0, 35786e3};
+    for (const double y : dates)
+      for (const auto& la : lats)
+        for (const auto& lo : lons)
+          for (const double h : heights) check.run(model, y, la[0], la[1], lo[0], lo[1], h);
+    // (c) random points at the poles and on the equator (the recurrence's zero lanes), random dates and heights.
+    for (int i = 0; i < 20000; ++i) {
+      const double y = y0 + (y1 - y0) * u(rng), lon = (2.0 * u(rng) - 1.0) * pi, h = 2000e3 * u(rng);
+      const double sl = i % 3 == 0 ? 1.0 : i % 3 == 1 ? -1.0 : 0.0, cl = i % 3 == 2 ? 1.0 : 0.0;
+      check.run(model, y, sl, cl, std::sin(lon), std::cos(lon), h);
+    }
+  }
+  INFO("points compared: " << check.points);
+  CHECK(check.points >= 1000000);
+  for (std::size_t i = 0; i < check.bad.size(); ++i) {
+    INFO("variant " << i << " (the last: the default overload)");
+    CHECK(check.bad[i] == 0);
+  }
+  // A forced kernel the CPU lacks is refused, as field_ned_nT_batch does.
+  if (!IgrfModel::kernel_available(K::avx2)) {
+    const IgrfModel model = IgrfModel::load(igrf13_path);
+    CHECK_THROWS_AS(model.field_ned_nT(2022.0, 0.5, std::sqrt(0.75), 0.0, 1.0, 400e3, K::avx2), adcs::ConfigError);
   }
 }

@@ -35,6 +35,9 @@
 //     differs from it by up to ~0.01 nT.
 //   * field_ned_nT_batch: the hot path for many points at once, SIMD across points (one point per lane), the
 //     kernel chosen at run time from the CPU (AVX-512F, AVX2, portable); bit-identical to field_ned_nT.
+//   * field_ned_nT: on a CPU with AVX2 (chosen at run time) vectorised within the point (a Legendre row four
+//     orders at a time, the (g, h) terms two orders at a time, every sum in the reference's order, no FMA);
+//     bit-identical to the reference, the previous single-point code, which a CPU without AVX2 runs.
 // Invariants: a loaded model holds at least one epoch, strictly increasing epochs, a complete set of (n, m) for
 //   1 <= n <= max_degree() <= degree_capacity, and an SV column that starts at the last epoch.
 #pragma once
@@ -125,6 +128,14 @@ class IgrfModel {
   static Kernel kernel_chosen();
   /// Throws ConfigError when a forced `kernel` does not run on this CPU.
   void field_ned_nT_batch(std::size_t count, const Points& p, Vec3* b_n_nT, Kernel kernel = Kernel::automatic) const;
+  /// field_ned_nT (sines and cosines given) with a forced implementation, all bit-identical (tests compare them,
+  /// bench times them). automatic: what field_ned_nT uses (avx2 where the CPU runs it, else the reference);
+  /// scalar and portable: the reference, the single-point code as it was before the vectorised one
+  /// (eval_geodetic<false>, also synth's code); avx2 (and avx512, which means avx2 here): the vectorised single
+  /// point (a Legendre row four orders at a time, the terms two orders at a time, the sums in the reference's
+  /// order), compiled for AVX2 without FMA. Throws ConfigError when a forced kernel does not run on this CPU.
+  Vec3 field_ned_nT(double year_dec, double sin_lat, double cos_lat, double sin_lon, double cos_lon, double h_m,
+                    Kernel kernel) const;
 
  private:
   /// One (n, m) slot of an interval: the coefficients at its start epoch and their rate over it (each pair
@@ -162,6 +173,15 @@ class IgrfModel {
   void batch_avx2(std::size_t count, const Points& p, Vec3* b_n_nT) const;
   void batch_avx512(std::size_t count, const Points& p, Vec3* b_n_nT) const;
 
+  /// The vectorised single point (field_ned_nT): the operations of eval_geodetic<false> on each output, the
+  /// Legendre recurrence of a row computed four orders m at a time, the (g, h) terms two orders at a time, every
+  /// sum added in the reference's order. Defined in igrf.cpp only (inlined into point_avx2, its AVX2 build).
+  template <int Variant>
+  Vec3 point_vectorised(std::size_t iv, double dt, double alt_km, double sin_th, double cos_th, double cos_lon,
+                        double sin_lon) const;
+  Vec3 point_avx2(std::size_t iv, double dt, double alt_km, double sin_th, double cos_th, double cos_lon,
+                  double sin_lon) const;
+
   IgrfModel() = default;
 
   /// Index of the interval whose line is used at `year_dec`: i with epochs_[i] <= year_dec < epochs_[i + 1],
@@ -182,6 +202,17 @@ class IgrfModel {
   std::array<double, slot_count> rec_b_{};
   std::array<double, slot_count> deriv_e_{};
   std::array<double, degree_capacity + 1> deriv_0_{};
+  // The same factors for the vectorised single point, in a square layout: row n (0 <= n <= degree_capacity),
+  // column m - 1 (1 <= m <= sq_cols, four orders per vector): rec_a_, rec_b_, deriv_e_ for m < n, 0 elsewhere
+  // (P~_n^n has its own recurrence, computed apart).
+  static constexpr int sq_cols = 16;
+  std::array<double, (degree_capacity + 1) * sq_cols> sq_a_{};
+  std::array<double, (degree_capacity + 1) * sq_cols> sq_b_{};
+  std::array<double, (degree_capacity + 1) * sq_cols> sq_e_{};
+  // The coefficients as (g, h) pairs for the vectorised single point: interval i at [i * 2 * pair_stride], the
+  // pairs (g, h) of its slots, then at + pair_stride the pairs (dg, dh); the values of coef_, zero-padded.
+  static constexpr std::size_t pair_stride = 2 * slot_count + 4;
+  std::vector<double> pairs_;
 };
 
 }  // namespace adcs

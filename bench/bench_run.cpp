@@ -12,7 +12,7 @@
 //   first_step_ms from the start of loading the config to the first control step (the start-up row)
 //   case_cpu_s    one 24-h case as a campaign runs it: no time series, the environment inline, one thread; CPU s
 //   env_x, real_x the same for case4000_env.json and realistic4000.json, as multiples of case_cpu_s
-//   case_interp_cpu_s  case_cpu_s with environment_interval_s = 1 (the interpolated environment of the shipped
+//   case_interp_cpu_s  case_cpu_s with environment_interval_s = 5 (the interpolated environment of the shipped
 //                 campaigns)
 // Every figure is the median of N repeats (default 5). Usage: bench_run [repeats=5] [duration_s=86400]
 #include <sys/wait.h>
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
     cpu_ideal.push_back(case_cpu(src, "case4000", duration));
     cpu_env.push_back(case_cpu(src, "case4000_env", duration));
     cpu_real.push_back(case_cpu(src, "realistic4000", duration));
-    cpu_interp.push_back(case_cpu(src, "case4000", duration, "environment_interval_s=1"));
+    cpu_interp.push_back(case_cpu(src, "case4000", duration, "environment_interval_s=5"));
 
     // micro-benchmarks
     const int n_igrf = 1000000;
@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
   std::printf("  %-44s %12.3f\n", "campaign-style case, CPU, one thread (s)", ci);
   std::printf("  %-44s %12.2f\n", "  case4000_env.json, multiple of it", median(cpu_env) / ci);
   std::printf("  %-44s %12.2f\n", "  realistic4000.json, multiple of it", median(cpu_real) / ci);
-  std::printf("  %-44s %12.3f\n", "  with environment_interval_s = 1, CPU (s)", median(cpu_interp));
+  std::printf("  %-44s %12.3f\n", "  with environment_interval_s = 5, CPU (s)", median(cpu_interp));
   std::printf("BENCH igrf_us=%.4f rhs_ns=%.1f step_us=%.3f setup_s=%.4f sim_s=%.3f csv_s=%.3f total_s=%.3f "
               "process_s=%.3f first_step_ms=%.2f case_cpu_s=%.3f env_x=%.2f real_x=%.2f case_interp_cpu_s=%.3f\n",
               median(igrf_us), median(rhs_ns), sim_s / steps * 1e6, setup_s, sim_s, csv_s,

@@ -5,7 +5,7 @@
 # machine), so the README's profile table quotes them; times come from bench_run.
 #
 # Usage:  bench/profile.sh [CONFIG=configs/case4000.json] [DURATION_S=7200] ["KEY=VALUE ..." extra --set]
-#         (needs valgrind; ~10 s). The report's campaign-case profile: "environment_interval_s=1
+#         (needs valgrind; ~10 s). The report's campaign-case profile: "environment_interval_s=5
 #         output_interval_s=7200" (the shipped campaigns' environment, no time series to speak of).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -37,7 +37,7 @@ per_min=$(awk -v a="$t0" -v b="$t1" -v n="$ncase" 'BEGIN { printf "%.0f", n / (b
 say "profile (callgrind) ..."
 "$root/bench/profile.sh" "$root/configs/case4000.json" 7200 >"$tmp/prof_ideal.txt"
 "$root/bench/profile.sh" "$root/configs/realistic4000.json" 7200 >"$tmp/prof_real.txt"
-"$root/bench/profile.sh" "$root/configs/case4000.json" 7200 "environment_interval_s=1 output_interval_s=7200" \
+"$root/bench/profile.sh" "$root/configs/case4000.json" 7200 "environment_interval_s=5 output_interval_s=7200" \
   >"$tmp/prof_case.txt"
 l1=$(load)
 commit=$(git -C "$root" describe --always --dirty --tags 2>/dev/null || echo unknown)
@@ -52,8 +52,8 @@ total_row() { awk -F'|' '/everything/ { gsub(/ /, "", $3); print $3 }' "$1"; }
   echo "| what | command | measured | target |"
   echo "| --- | --- | --- | --- |"
   echo "| one 24-h run of \`configs/case4000.json\` as shipped, 1-Hz CSV, process wall | \`build/bench_run $repeats\` (process_s) | **$(key "$tmp/run.txt" process_s) s** (simulation without output $(key "$tmp/run.txt" sim_s) s, with the CSV $(key "$tmp/run.txt" total_s) s) | ≤ 0.30 s |"
-  echo "| one 24-h case without time series (campaign mode), CPU, one thread | \`build/bench_run $repeats\` (case_cpu_s) | **$(key "$tmp/run.txt" case_cpu_s) s** (with the interpolated environment of the shipped campaigns, \`environment_interval_s\` 1: $(key "$tmp/run.txt" case_interp_cpu_s) s) | ≤ 0.25 s |"
-  echo "| campaign throughput, 24-h cases of \`campaign_acq4000.json\` (as shipped: \`environment_interval_s\` 1), \`--jobs 2\` | \`sunsim campaign --shard 1/25 --jobs 2\` ($ncase cases) | **$per_min cases per minute** | ≥ 400 |"
+  echo "| one 24-h case without time series (campaign mode), CPU, one thread | \`build/bench_run $repeats\` (case_cpu_s) | **$(key "$tmp/run.txt" case_cpu_s) s** (with the interpolated environment of the shipped campaigns, \`environment_interval_s\` 5: $(key "$tmp/run.txt" case_interp_cpu_s) s) | ≤ 0.25 s |"
+  echo "| campaign throughput, 24-h cases of \`campaign_acq4000.json\` (as shipped: \`environment_interval_s\` 5), \`--jobs 2\` | \`sunsim campaign --shard 1/25 --jobs 2\` ($ncase cases) | **$per_min cases per minute** | ≥ 400 |"
   echo "| the environment (\`case4000_env\`) and realistic hardware (\`realistic4000\`), CPU as multiples of the ideal case | \`build/bench_run $repeats\` (env_x, real_x) | **$(key "$tmp/run.txt" env_x)×** and **$(key "$tmp/run.txt" real_x)×** | ≤ 2× |"
   echo "| IGRF degree 13, geodetic input, batched as the run evaluates it | \`build/bench_igrf\` | **$(key "$tmp/igrf.txt" igrf_batch_us_per_eval) µs** ($(key "$tmp/igrf.txt" igrf_batch_kernel)) | ≤ 0.08 µs |"
   echo "| IGRF single point | \`build/bench_igrf\` | **$(key "$tmp/igrf.txt" igrf_us_per_eval) µs** | ≤ 0.20 µs |"
@@ -69,7 +69,7 @@ total_row() { awk -F'|' '/everything/ { gsub(/ /, "", $3); print $3 }' "$1"; }
   echo
   sed -n '/^| stage/,/^$/p' "$tmp/prof_real.txt"
   echo "And for a campaign case: case4000 with the shipped campaigns' interpolated environment and no time series"
-  echo "(\`bench/profile.sh configs/case4000.json 7200 \"environment_interval_s=1 output_interval_s=7200\"\`):"
+  echo "(\`bench/profile.sh configs/case4000.json 7200 \"environment_interval_s=5 output_interval_s=7200\"\`):"
   echo
   sed -n '/^| stage/,/^$/p' "$tmp/prof_case.txt"
   cat "$root/bench/notes.md"

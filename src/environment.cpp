@@ -199,13 +199,14 @@ double Environment::shadow(const Vec3& r_i, const Vec3& s_i, double sun_distance
 
 EnvironmentStream::EnvironmentStream(const Environment& env, double dt, long n, bool ahead, long every)
     : env_(env), dt_(dt), n_(n), ahead_(ahead), every_(std::max(1L, every)) {
-  if (every_ > 1 && n_ < 3 * every_) every_ = 1;  // shorter than three intervals: no cubic stencil, exact
+  const long span = nodes - 1;  // a stencil's intervals
+  if (every_ > 1 && n_ < span * every_) every_ = 1;  // shorter than one stencil's intervals: exact
   if (every_ > 1 && n_ % every_ != 0)
     throw ConfigError("environment_interval_s: the run's " + std::to_string(n_) + " control periods are not a whole "
                       "number of intervals of " + std::to_string(every_) + " periods");
-  if (every_ > 1) {  // the four-node weights at every offset from a stencil's first node (0 .. 3 intervals)
-    weights_.resize(static_cast<std::size_t>(3 * every_));
-    for (long o = 0; o < 3 * every_; ++o)
+  if (every_ > 1) {  // the nodes' weights at every offset from a stencil's first node (0 .. span intervals)
+    weights_.resize(static_cast<std::size_t>(span * every_));
+    for (long o = 0; o < span * every_; ++o)
       lagrange_weights(static_cast<double>(o) / static_cast<double>(every_), weights_[static_cast<std::size_t>(o)].data());
   }
   cur_ = compute(0);
@@ -252,22 +253,39 @@ std::vector<EnvironmentSample> EnvironmentStream::compute(long b) const {
 }
 
 void EnvironmentStream::lagrange_weights(double x, double* w) {
-  for (long a = 0; a < 4; ++a) {
+  for (long a = 0; a < nodes; ++a) {
     double p = 1;
-    for (long c = 0; c < 4; ++c)
+    for (long c = 0; c < nodes; ++c)
       if (c != a) p *= (x - static_cast<double>(c)) / static_cast<double>(a - c);
     w[a] = p;
   }
 }
 
+namespace {
+/// out[c] = sum over the stencil's knots a of w[a] get(e[a])[c], c < N (the interpolation of one quantity).
+template <int N, class Get>
+inline void mix(const double* w, const EnvironmentSample* e, double* out, Get get) {
+  double acc[N];
+  const double* x0 = get(e[0]);
+  for (int c = 0; c < N; ++c) acc[c] = w[0] * x0[c];
+  for (long a = 1; a < EnvironmentStream::nodes; ++a) {
+    const double* xa = get(e[a]);
+    for (int c = 0; c < N; ++c) acc[c] += w[a] * xa[c];
+  }
+  for (int c = 0; c < N; ++c) out[c] = acc[c];
+}
+}  // namespace
+
 std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) const {
   const std::size_t n = static_cast<std::size_t>(std::max(0L, k1 - k0));
   std::vector<EnvironmentSample> out(n);
   if (n == 0) return out;
-  // the exact samples (knots j: sample j every_) whose four-point stencils cover [k0, k1)
+  // the exact samples (knots j: sample j every_) whose stencils (`nodes` knots, centred on the sample's
+  // interval; at the ends the first or last `nodes`) cover [k0, k1)
   const long last = n_ / every_;  // the last knot: sample n_
-  auto stencil = [&](long k) { return std::clamp(k / every_ - 1, 0L, last - 3); };
-  const long j0 = stencil(k0), j1 = std::min(last, stencil(k1 - 1) + 3);
+  constexpr long P = nodes, back = P / 2 - 1;
+  auto stencil = [&](long k) { return std::clamp(k / every_ - back, 0L, last - (P - 1)); };
+  const long j0 = stencil(k0), j1 = std::min(last, stencil(k1 - 1) + P - 1);
   std::vector<double> tk(static_cast<std::size_t>(j1 - j0 + 1));
   for (std::size_t i = 0; i < tk.size(); ++i) tk[i] = static_cast<double>((j0 + static_cast<long>(i)) * every_) * dt_;
   std::vector<EnvironmentSample> knots(tk.size());
@@ -279,30 +297,21 @@ std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) 
       out[i] = knots[static_cast<std::size_t>(k / every_ - j0)];
       continue;
     }
-    const long s0 = stencil(k);  // four knots s0 .. s0 + 3 (the constructor makes the run at least 3 intervals)
+    const long s0 = stencil(k);  // knots s0 .. s0 + P - 1 (the constructor makes the run at least P - 1 intervals)
     const EnvironmentSample* e = &knots[static_cast<std::size_t>(s0 - j0)];
     const double* w = weights_[static_cast<std::size_t>(k - s0 * every_)].data();
     EnvironmentSample& o = out[i];
-    o.orbit.r_i = o.orbit.v_i = o.b_i = Vec3::Zero();
-    o.D_e_i.setZero();
-    o.density = 0;
-    for (long a = 0; a < 4; ++a) {
-      o.orbit.r_i += w[a] * e[a].orbit.r_i;
-      o.orbit.v_i += w[a] * e[a].orbit.v_i;
-      o.b_i += w[a] * e[a].b_i;
-      o.D_e_i += w[a] * e[a].D_e_i;
-      o.density += w[a] * e[a].density;
-    }
+    mix<3>(w, e, o.orbit.r_i.data(), [](const EnvironmentSample& x) { return x.orbit.r_i.data(); });
+    mix<3>(w, e, o.orbit.v_i.data(), [](const EnvironmentSample& x) { return x.orbit.v_i.data(); });
+    mix<3>(w, e, o.b_i.data(), [](const EnvironmentSample& x) { return x.b_i.data(); });
+    mix<9>(w, e, o.D_e_i.data(), [](const EnvironmentSample& x) { return x.D_e_i.data(); });
+    mix<1>(w, e, &o.density, [](const EnvironmentSample& x) { return &x.density; });
     if (fixed_sun) {  // the weights sum to 1 only to rounding: a constant is copied
       o.s_i = e[0].s_i;
       o.sun_distance = e[0].sun_distance;
     } else {
-      o.s_i = Vec3::Zero();
-      o.sun_distance = 0;
-      for (long a = 0; a < 4; ++a) {
-        o.s_i += w[a] * e[a].s_i;
-        o.sun_distance += w[a] * e[a].sun_distance;
-      }
+      mix<3>(w, e, o.s_i.data(), [](const EnvironmentSample& x) { return x.s_i.data(); });
+      mix<1>(w, e, &o.sun_distance, [](const EnvironmentSample& x) { return &x.sun_distance; });
       o.s_i.normalize();
     }
     o.orbit.nu = o.orbit.E = o.orbit.M = std::numeric_limits<double>::quiet_NaN();

@@ -574,10 +574,10 @@ TEST_CASE("campaign CLI: the Slurm script and the shipped campaign files", "[cam
   const Campaign acq = load_campaign(src + "/configs/campaign_acq4000.json", data_dir);
   CHECK(acq.cases == 1000);
   // its "set": the interpolated environment, first among every case's overrides and in the resolved base
-  REQUIRE(acq.set == std::vector<std::string>{"environment_interval_s=1"});
-  CHECK(case_spec(acq, 7).overrides.front() == "environment_interval_s=1");
-  CHECK(case_config(acq, case_spec(acq, 7)).scenario.env_interval == 1.0);
-  CHECK(acq.base.scenario.env_interval == 1.0);
+  REQUIRE(acq.set == std::vector<std::string>{"environment_interval_s=5"});
+  CHECK(case_spec(acq, 7).overrides.front() == "environment_interval_s=5");
+  CHECK(case_config(acq, case_spec(acq, 7)).scenario.env_interval == 5.0);
+  CHECK(acq.base.scenario.env_interval == 5.0);
   const Campaign sw = load_campaign(src + "/configs/sweep_gains.json", data_dir);
   CHECK(sw.cases == 128);
   // the grid: the last key (wheels.max_speed_rpm) varies fastest

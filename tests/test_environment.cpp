@@ -15,10 +15,12 @@
 // 7. An SGP4 error during a run stops it: a decaying debris TLE of the official verification set (28872, which
 //    fails with error 6 at ~55 min, tests/data/sgp4/tcppver.out) run from its epoch: exit 5 naming the time and
 //    the reason, and no output written.
-// 8. environment_interval_s (the interpolated stream): over a whole 24-h run, every control sample against
-//    Environment::at at its instant; the knots exactly, the field within the issue's 1e-3 nT (the cubic's
-//    remainder, (3/128) h^4 max|b^(4)|, is ~1e-5 nT for the field's ~70-s time scale along the orbit), the
-//    others as stated beside each check; and the run's summary of case4000 at the README's precision.
+// 8. environment_interval_s (the interpolated stream, a quintic through six knots): over a whole 24-h run, every
+//    control sample against Environment::at at its instant; the knots exactly, the field within the issue's
+//    1e-3 nT and in fact at the exact samples' own rounding jitter (the same error with knots 1 s and 5 s apart:
+//    the quintic's remainder, ~h^6 max|b^(6)| / 1440, is ~1e-9 nT at 5 s for the field's ~70-s time scale along
+//    the orbit, below the ~3e-7 nT by which GMST's rounding, ~1.6e-11 rad, turns the exact field), the others as
+//    stated beside each check; and the run's summary of case4000 at the README's precision.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -178,10 +180,10 @@ TEST_CASE("the interpolated environment stream is within its stated error over a
   struct Err {
     double b = 0, r = 0, v = 0, s = 0, nu = 0, D = 0, rho = 0;
   };
-  for (const char* name : {"case4000", "case4000_env"}) {
-    const Scenario sc = scenario(name, {"duration_s=" + std::to_string(interp_steps / 10)});
+  // the largest error of the interpolated samples of a 24-h run with knots `every` samples apart
+  auto errors = [](const Scenario& sc, long every) {
     const Environment env(environment_settings(sc), igrf());
-    const long n = std::lround(sc.duration / sc.control_dt), every = 10;  // knots 1 s apart
+    const long n = std::lround(sc.duration / sc.control_dt);
     EnvironmentStream stream(env, sc.control_dt, n, true, every);
     Err e;
     long knots_exact = 0;
@@ -200,42 +202,46 @@ TEST_CASE("the interpolated environment stream is within its stated error over a
       e.D = std::max(e.D, (a.D_e_i - x.D_e_i).cwiseAbs().maxCoeff());
       e.rho = std::max(e.rho, x.density > 0 ? std::fabs(a.density - x.density) / x.density : 0.0);
     }
-    WARN(name << ", 24 h, knots 1 s apart: largest error of the interpolated samples: field " << e.b << " nT, position "
-              << e.r << " m, velocity " << e.v << " m/s, Sun " << e.s << " rad, shadow " << e.nu << ", D_e_i " << e.D
-              << ", density " << e.rho << " (relative)");
     CHECK(knots_exact == n / every + 1);
+    return e;
+  };
+  for (const char* name : {"case4000", "case4000_env"}) {
+    const Scenario sc = scenario(name, {"duration_s=" + std::to_string(interp_steps / 10)});
+    const Err e = errors(sc, 50), e1 = errors(sc, 10);  // knots 5 s (the shipped campaigns') and 1 s apart
+    WARN(name << ", 24 h, knots 5 s apart: largest error of the interpolated samples: field " << e.b << " nT, position "
+              << e.r << " m, velocity " << e.v << " m/s, Sun " << e.s << " rad, shadow " << e.nu << ", D_e_i " << e.D
+              << ", density " << e.rho << " (relative); knots 1 s apart: field " << e1.b << " nT, position " << e1.r
+              << " m");
     CHECK(e.b <= 1e-3);   // nT: the issue's bound for an interpolated field
-    // the README's numbers (3.2e-7 nT; 3.7e-7 m two-body, 6.7e-6 m SGP4; ...) with a factor of 10-30 for margin
-    CHECK(e.b < 1e-5);    // nT
-    CHECK(e.r < 1e-4);    // m
-    CHECK(e.v < 1e-7);    // m/s
+    // the README's numbers (3.2e-7 nT; 7.2e-8 m two-body, 7.0e-6 m SGP4; ...) with a factor of 3-30 for margin
+    CHECK(e.b < 1e-6);    // nT
+    CHECK(e.r < 3e-5);    // m
+    CHECK(e.v < 3e-8);    // m/s
     CHECK(e.s < 1e-12);   // rad
-    CHECK(e.nu < 1e-6);   // the shadow function at the interpolated position (penumbra slope ~0.1/s)
-    CHECK(e.D < 1e-10);   // GMST's own rounding (the ulp of its ~3e6-degree argument), which the cubic smooths
+    CHECK(e.nu < 1e-7);   // the shadow function at the interpolated position (penumbra slope ~0.1/s)
+    CHECK(e.D < 1e-10);   // GMST's own rounding (the ulp of its ~3e6-degree argument), which the quintic smooths
     CHECK(e.rho < 1e-11); // relative
+    // the error is the exact samples' own jitter, not the interpolation's: five times closer knots do not shrink
+    // it (a cubic's would shrink 625-fold, a quintic's 15 625-fold, were it the interpolation's)
+    CHECK(e.b < 2 * e1.b);
+    CHECK(e.r < 2 * e1.r);
   }
-  // the longest interval allowed, 5 s: the field's error 1.3e-4 nT (the one-sided stencils of the last interval
-  // the largest), still within the issue's bound; a run shorter than three intervals is computed exactly
+  // a run shorter than five intervals is computed exactly
   {
-    const Scenario sc = scenario("case4000_env", {"duration_s=" + std::to_string(interp_steps / 10)});
+    const Scenario sc = scenario("case4000_env", {"duration_s=60"});
     const Environment env(environment_settings(sc), igrf());
-    const long n = interp_steps, every = 50;
-    EnvironmentStream stream(env, sc.control_dt, n, true, every);
-    double eb = 0;
-    for (long k = 0; k <= n; ++k)
-      if (k % every) eb = std::max(eb, (stream.at(k).b_i - env.at(static_cast<double>(k) * sc.control_dt).b_i).norm() / units::nT);
-    WARN("case4000_env, knots 5 s apart: largest field error " << eb << " nT");
-    CHECK(eb <= 1e-3);
-    EnvironmentStream short_run(env, sc.control_dt, 20, true, 10);  // 2 s: no cubic stencil
-    long same = 0;
-    for (long k = 0; k <= 20; ++k) same += same_bits(short_run.at(k), env.at(static_cast<double>(k) * sc.control_dt));
-    CHECK(same == 21);
+    for (const long n : {20L, 40L}) {  // 2 s and 4 s with knots 1 s apart: no quintic stencil
+      EnvironmentStream short_run(env, sc.control_dt, n, true, 10);
+      long same = 0;
+      for (long k = 0; k <= n; ++k) same += same_bits(short_run.at(k), env.at(static_cast<double>(k) * sc.control_dt));
+      CHECK(same == n + 1);
+    }
   }
   // a run's summary: case4000's metrics at the precision the README prints them (0.1 s, 1e-4 deg, 0.1 RPM)
   NullSink sink;
   const std::string d = "duration_s=" + std::to_string(interp_steps / 10);
   const Summary exact = run_simulation(scenario("case4000", {d}), igrf(), sink);
-  const Summary interp = run_simulation(scenario("case4000", {d, "environment_interval_s=1"}), igrf(), sink);
+  const Summary interp = run_simulation(scenario("case4000", {d, "environment_interval_s=5"}), igrf(), sink);
   CHECK(interp.t_acq_1deg == exact.t_acq_1deg);
   CHECK(interp.t_acq_0p1deg == exact.t_acq_0p1deg);
   CHECK(std::fabs(interp.max_point_err_after_acq - exact.max_point_err_after_acq) < units::deg_to_rad(1e-6));

@@ -119,7 +119,7 @@ TEST_CASE("sunsim report --campaign: the success rates and statistics and figure
   CHECK(section.find("### Campaign sweep") != std::string::npos);
   CHECK(section.find("figure missing") == std::string::npos);
   // the campaign file's "set" (campaign_acq4000's interpolated environment), as set for every case
-  CHECK(section.find("Set for every case: `environment_interval_s` = 1.") != std::string::npos);
+  CHECK(section.find("Set for every case: `environment_interval_s` = 5.") != std::string::npos);
   for (const std::string name : {"mc", "sweep"}) {
     INFO(name);
     const json j = json::parse(slurp(d + "/" + name + ".campaign.json"));

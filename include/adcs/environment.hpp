@@ -116,13 +116,17 @@ class EnvironmentStream {
   static constexpr int blocks_ahead = 3;
   /// The first sample of block b: 0, 256, 768, 1792, 3840, then 4096 apart.
   static long block_start(long b);
-  /// every > 1: only every `every`-th sample is exact (at_many); the ones between are interpolated: a cubic
-  /// through the four nearest exact samples (Lagrange; at the ends the first or last four) for the position,
+  /// every > 1: only every `every`-th sample is exact (at_many); the ones between are interpolated: a quintic
+  /// through the six nearest exact samples (Lagrange; at the ends the first or last six) for the position,
   /// velocity, field, Sun direction and distance, density and D_e_i, and the shadow function evaluated exactly
   /// at the interpolated position and Sun (a constant Sun copied); their anomalies are left pending
-  /// (complete_anomalies). n must then be a whole multiple of `every`; a run shorter than three intervals is exact.
-  /// An orbit that fails (an SGP4 error) is reported at the knot that fails, up to two intervals after the first
-  /// control sample that needs it.
+  /// (complete_anomalies). n must then be a whole multiple of `every`; a run shorter than five intervals is exact.
+  /// An orbit that fails (an SGP4 error) is reported at the knot that fails, up to three intervals after the
+  /// first control sample that needs it.
+  /// Why a quintic: at knots 5 s apart its error is already the exact samples' own rounding jitter (the field's
+  /// 1.5e-11 relative comes from GMST's argument, ~1.6e-11 rad, and does not shrink with closer knots or a higher
+  /// order); a cubic needs knots 1 s apart for that (at 5 s: 3.6e-9 relative).
+  static constexpr long nodes = 6;
   EnvironmentStream(const Environment& env, double dt, long n, bool ahead = true, long every = 1);
   ~EnvironmentStream();
   /// Sample k; k must not decrease between calls. The reference stays valid until the next call.
@@ -132,13 +136,13 @@ class EnvironmentStream {
   std::vector<EnvironmentSample> compute(long b) const;
   void launch_ahead();  // keeps blocks_ahead blocks in flight (ahead_)
   std::vector<EnvironmentSample> interpolate(long k0, long k1) const;  // samples [k0, k1) with every_ > 1
-  static void lagrange_weights(double x, double* w);                  // at x for the nodes 0, 1, 2, 3
+  static void lagrange_weights(double x, double* w);                  // at x for the nodes 0 .. nodes - 1
   const Environment& env_;
   double dt_;
   long n_;
   bool ahead_;
   long every_;
-  std::vector<std::array<double, 4>> weights_;  // every_ > 1: the four-node weights at offset o / every_
+  std::vector<std::array<double, nodes>> weights_;  // every_ > 1: the nodes' weights at offset o / every_
   long cur_block_ = 0;
   long cur_start_ = 0, cur_end_ = first_block;  // the samples [cur_start_, cur_end_) of cur_
   std::vector<EnvironmentSample> cur_;

@@ -24,10 +24,12 @@ key() { grep '^BENCH ' "$1" | tr ' ' '\n' | sed -n "s/^$2=//p" | head -n 1; }
 load() { cut -d' ' -f1 /proc/loadavg; }
 
 l0=$(load)
-say "bench_run $repeats ..."; "$build/bench_run" "$repeats" >"$tmp/run.txt"
+# the short micro-benchmarks first: on this shared machine a minute of load on both cores (bench_run) was seen
+# to slow what ran right after it by up to 1.7x
 say "bench_igrf ..."; "$build/bench_igrf" >"$tmp/igrf.txt"
-say "bench_campaign ..."; "$build/bench_campaign" 6 3600 >"$tmp/campaign.txt"
 say "bench_format ..."; "$build/bench_format" >"$tmp/format.txt"
+say "bench_run $repeats ..."; "$build/bench_run" "$repeats" >"$tmp/run.txt"
+say "bench_campaign ..."; "$build/bench_campaign" 6 3600 >"$tmp/campaign.txt"
 say "40 campaign cases on 2 jobs ..."
 t0=$(date +%s.%N)
 "$build/sunsim" campaign --config "$root/configs/campaign_acq4000.json" --shard 1/25 --jobs 2 -o "$tmp/c" -q

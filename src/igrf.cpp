@@ -617,7 +617,6 @@ SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_vectorised(std::size_t iv, double dt, d
                                                     double ct0, double cl, double sl) const {
   using V4 = LanesOf<4>::type;
   using V2 = LanesOf<2>::type;
-  typedef long long I4 __attribute__((vector_size(32)));
   // eval_geodetic: geodetic -> geocentric [2], verbatim.
   const double one = a2 * st0 * st0;
   const double two = b2 * ct0 * ct0;
@@ -690,7 +689,7 @@ SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_vectorised(std::size_t iv, double dt, d
       const int m = 2 * q + 1;
       const int k = slot(n, m);
       const V4 pv = pt[n][q / 2];
-      const V4 pkd = q % 2 ? __builtin_shuffle(pv, I4{2, 2, 3, 3}) : __builtin_shuffle(pv, I4{0, 0, 1, 1});
+      const V4 pkd = q % 2 ? __builtin_shufflevector(pv, pv, 2, 2, 3, 3) : __builtin_shufflevector(pv, pv, 0, 0, 1, 1);
       V4 g, dg, csv, mcv;
       SUNSIM_IGRF_LD4(g, gh + 2 * k);
       SUNSIM_IGRF_LD4(dg, dgh + 2 * k);
@@ -704,7 +703,7 @@ SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_vectorised(std::size_t iv, double dt, d
       east += V2{te[0], te[1]};
       if (m < n) {
         const V4 ev = ep[q / 2];
-        const V4 epd = q % 2 ? __builtin_shuffle(ev, I4{2, 2, 3, 3}) : __builtin_shuffle(ev, I4{0, 0, 1, 1});
+        const V4 epd = q % 2 ? __builtin_shufflevector(ev, ev, 2, 2, 3, 3) : __builtin_shufflevector(ev, ev, 0, 0, 1, 1);
         const V4 tw = ghc * epd;
         w += V2{tw[0], tw[1]};
         if (m + 1 < n) w += V2{tw[2], tw[3]};
@@ -778,9 +777,11 @@ Vec3 IgrfModel::field_ned_nT(double year_dec, double sin_lat, double cos_lat, do
       return Vec3(b.x, b.y, b.z);
     }
     case Kernel::avx2:
-    case Kernel::avx512:
+    case Kernel::avx512:  // the single point's vectorised code is AVX2's (see igrf.hpp)
       if (!kernel_available(Kernel::avx2))
-        throw ConfigError("igrf: kernel avx2 forced on a CPU without AVX2; allowed here: scalar, portable");
+        throw ConfigError(std::string("igrf: kernel ") + (kernel == Kernel::avx2 ? "avx2" : "avx512") +
+                          " forced on a CPU without AVX2 (the single point's vectorised code); allowed here: "
+                          "scalar, portable");
       return point_avx2(iv, dt, alt_km, cos_lat, sin_lat, cos_lon, sin_lon);
     default:
       return field_ned_nT(year_dec, sin_lat, cos_lat, sin_lon, cos_lon, h_m);

@@ -17,10 +17,12 @@
 //    the reason, and no output written.
 // 8. environment_interval_s (the interpolated stream, a quintic through six knots): over a whole 24-h run, every
 //    control sample against Environment::at at its instant; the knots exactly, the field within the issue's
-//    1e-3 nT and in fact at the exact samples' own rounding jitter (the same error with knots 1 s and 5 s apart:
-//    the quintic's remainder, ~h^6 max|b^(6)| / 1440, is ~1e-9 nT at 5 s for the field's ~70-s time scale along
-//    the orbit, below the ~3e-7 nT by which GMST's rounding, ~1.6e-11 rad, turns the exact field), the others as
-//    stated beside each check; and the run's summary of case4000 at the README's precision.
+//    1e-3 nT and in fact mostly at the exact samples' own rounding jitter: GMST's rounding (up to ~1.8e-11 rad)
+//    turns the exact field by up to ~3e-7 nT, while the quintic's own remainder is ~2e-8 nT in the interior and
+//    ~1e-7 nT in the end intervals at 5 s (a review measured it against a field with GMST in long double: the
+//    sixth differences of the field, 4.7e-6 nT at 5 s, times the remainder's factor, ~1/205 centred and ~1/44
+//    at the ends), so knots 1 s apart give nearly the same error; the others as stated beside each check; and
+//    the run's summary of case4000 at the README's precision.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -213,17 +215,18 @@ TEST_CASE("the interpolated environment stream is within its stated error over a
               << ", density " << e.rho << " (relative); knots 1 s apart: field " << e1.b << " nT, position " << e1.r
               << " m");
     CHECK(e.b <= 1e-3);   // nT: the issue's bound for an interpolated field
-    // the README's numbers (3.2e-7 nT; 7.2e-8 m two-body, 7.0e-6 m SGP4; ...) with a factor of 3-30 for margin
-    CHECK(e.b < 1e-6);    // nT
+    // the README's numbers (3.2e-7 nT; 2.2e-7 m two-body, 7.1e-6 m SGP4; ...) with a factor of 2-30 for margin
+    CHECK(e.b < 6e-7);    // nT: the jitter's ~3e-7 plus the quintic's <= 1e-7, with a factor of 1.5
     CHECK(e.r < 3e-5);    // m
     CHECK(e.v < 3e-8);    // m/s
     CHECK(e.s < 1e-12);   // rad
     CHECK(e.nu < 1e-7);   // the shadow function at the interpolated position (penumbra slope ~0.1/s)
     CHECK(e.D < 1e-10);   // GMST's own rounding (the ulp of its ~3e6-degree argument), which the quintic smooths
     CHECK(e.rho < 1e-11); // relative
-    // the error is the exact samples' own jitter, not the interpolation's: five times closer knots do not shrink
-    // it (a cubic's would shrink 625-fold, a quintic's 15 625-fold, were it the interpolation's)
-    CHECK(e.b < 2 * e1.b);
+    // the error is mostly the exact samples' own jitter, not the interpolation's: five times closer knots hardly
+    // shrink it (measured 3.17e-7 against 3.05e-7 nT, a ratio of 1.04; a quintic's own error would shrink
+    // 15 625-fold): the bound leaves room for that ratio, not for an interpolation several times worse
+    CHECK(e.b < 1.2 * e1.b);
     CHECK(e.r < 2 * e1.r);
   }
   // a run shorter than five intervals is computed exactly

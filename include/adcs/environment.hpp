@@ -123,9 +123,10 @@ class EnvironmentStream {
   /// (complete_anomalies). n must then be a whole multiple of `every`; a run shorter than five intervals is exact.
   /// An orbit that fails (an SGP4 error) is reported at the knot that fails, up to three intervals after the
   /// first control sample that needs it.
-  /// Why a quintic: at knots 5 s apart its error is already the exact samples' own rounding jitter (the field's
-  /// 1.5e-11 relative comes from GMST's argument, ~1.6e-11 rad, and does not shrink with closer knots or a higher
-  /// order); a cubic needs knots 1 s apart for that (at 5 s: 3.6e-9 relative).
+  /// Why a quintic: at knots 5 s apart its error is already mostly the exact samples' own rounding jitter (the
+  /// field's 1.6e-11 relative comes mainly from GMST's argument, up to ~1.8e-11 rad, and hardly shrinks with
+  /// closer knots; the quintic's own share is ~2e-8 nT inside, ~1e-7 nT in the end intervals); a cubic needs
+  /// knots 1 s apart for that (at 5 s: 3.6e-9 relative).
   static constexpr long nodes = 6;
   EnvironmentStream(const Environment& env, double dt, long n, bool ahead = true, long every = 1);
   ~EnvironmentStream();

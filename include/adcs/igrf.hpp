@@ -37,7 +37,8 @@
 //     kernel chosen at run time from the CPU (AVX-512F, AVX2, portable); bit-identical to field_ned_nT.
 //   * field_ned_nT: on a CPU with AVX2 (chosen at run time) vectorised within the point (a Legendre row four
 //     orders at a time, the (g, h) terms two orders at a time, every sum in the reference's order, no FMA);
-//     bit-identical to the reference, the previous single-point code, which a CPU without AVX2 runs.
+//     bit-identical to the reference, the previous single-point code, which a CPU without AVX2 runs (for every
+//     finite input; a NaN result may differ in its sign bit, which IEEE leaves to the operands' order).
 // Invariants: a loaded model holds at least one epoch, strictly increasing epochs, a complete set of (n, m) for
 //   1 <= n <= max_degree() <= degree_capacity, and an SV column that starts at the last epoch.
 #pragma once
@@ -134,6 +135,8 @@ class IgrfModel {
   /// (eval_geodetic<false>, also synth's code); avx2 (and avx512, which means avx2 here): the vectorised single
   /// point (a Legendre row four orders at a time, the terms two orders at a time, the sums in the reference's
   /// order), compiled for AVX2 without FMA. Throws ConfigError when a forced kernel does not run on this CPU.
+  /// (field_ned_nT_batch's `scalar`, by contrast, is field_ned_nT point by point, i.e. this function's
+  /// `automatic`: the same bits either way.)
   Vec3 field_ned_nT(double year_dec, double sin_lat, double cos_lat, double sin_lon, double cos_lon, double h_m,
                     Kernel kernel) const;
 

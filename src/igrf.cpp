@@ -51,10 +51,12 @@ constexpr int slots = IgrfModel::degree_capacity + 1;  // orders m = 0 .. capaci
 
 constexpr int slot(int n, int m) { return n * (n + 1) / 2 + m; }
 
-// Complete unrolling of the synthesis loops (compile-time bounds): a hint, without effect on the results.
+// Complete unrolling of the synthesis loops (compile-time bounds): a hint, without effect on the results. Not
+// in GCC's sanitizer build (-O1), which does not unroll the outer loops and so warns that it cannot follow the
+// hint on the inner ones whose bounds come from them.
 #if defined(__clang__)
 #define SUNSIM_IGRF_UNROLL _Pragma("unroll")
-#elif defined(__GNUC__)
+#elif defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
 #define SUNSIM_IGRF_UNROLL _Pragma("GCC unroll 16")
 #else
 #define SUNSIM_IGRF_UNROLL

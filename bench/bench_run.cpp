@@ -9,6 +9,8 @@
 //   csv_s         what writing the 1-Hz CSV adds (run with the CSV writer minus sim_s)
 //   total_s       set-up + run + CSV, the wall time of `sunsim run` less process start
 //   process_s     the wall time of the `sunsim run` process itself (fork + exec + everything; the first row)
+//   process_interp_s  the same with --set environment_interval_s=5 (the interpolated environment, a user's
+//                 choice: off by default), run right after it in each repeat
 //   first_step_ms from the start of loading the config to the first control step (the start-up row)
 //   case_cpu_s    one 24-h case as a campaign runs it: no time series, the environment inline, one thread; CPU s
 //   env_x, real_x the same for case4000_env.json and realistic4000.json, as multiples of case_cpu_s
@@ -84,7 +86,8 @@ int main(int argc, char** argv) {
   std::string tmpl = std::string(tmp && *tmp ? tmp : "/tmp") + "/sunsim_bench_XXXXXX";
   const std::string dir = ::mkdtemp(tmpl.data());
 
-  std::vector<double> setup, sim, with_csv, igrf_us, rhs_ns, process, first_step, cpu_ideal, cpu_env, cpu_real, cpu_interp;
+  std::vector<double> setup, sim, with_csv, igrf_us, rhs_ns, process, process_interp, first_step, cpu_ideal, cpu_env,
+      cpu_real, cpu_interp;
   const char* bin_env = std::getenv("SUNSIM_BINARY");
   const std::string sunsim = bin_env && *bin_env ? bin_env : SUNSIM_BINARY_PATH;
   long steps = 0;
@@ -115,6 +118,12 @@ int main(int argc, char** argv) {
     const int rc_sys = std::system(cmd.c_str());
     process.push_back(seconds_since(t0));
     if (rc_sys != 0) std::fprintf(stderr, "bench_run: %s failed\n", cmd.c_str());
+    const std::string cmd_interp = "'" + sunsim + "' run --config '" + config + "' --set duration_s=" + duration +
+                                   " --set environment_interval_s=5 -q -o '" + dir + "' >/dev/null 2>&1";
+    t0 = clk::now();
+    const int rc_interp = std::system(cmd_interp.c_str());
+    process_interp.push_back(seconds_since(t0));
+    if (rc_interp != 0) std::fprintf(stderr, "bench_run: %s failed\n", cmd_interp.c_str());
     {  // start-up: load, check, the first environment block, up to the first control step
       FirstStep f{clk::now()};
       const RunConfig rc1 = load_run_config(config, {"duration_s=" + duration}, src + "/data");
@@ -171,15 +180,18 @@ int main(int argc, char** argv) {
   std::printf("  %-44s %12.3f\n", "total: set-up + simulation + CSV (s)", setup_s + median(with_csv));
   const double ci = median(cpu_ideal);
   std::printf("  %-44s %12.3f\n", "the sunsim run process, wall (s)", median(process));
+  std::printf("  %-44s %12.3f\n", "  with environment_interval_s = 5, wall (s)", median(process_interp));
   std::printf("  %-44s %12.2f\n", "start-up to the first control step (ms)", median(first_step));
   std::printf("  %-44s %12.3f\n", "campaign-style case, CPU, one thread (s)", ci);
   std::printf("  %-44s %12.2f\n", "  case4000_env.json, multiple of it", median(cpu_env) / ci);
   std::printf("  %-44s %12.2f\n", "  realistic4000.json, multiple of it", median(cpu_real) / ci);
   std::printf("  %-44s %12.3f\n", "  with environment_interval_s = 5, CPU (s)", median(cpu_interp));
   std::printf("BENCH igrf_us=%.4f rhs_ns=%.1f step_us=%.3f setup_s=%.4f sim_s=%.3f csv_s=%.3f total_s=%.3f "
-              "process_s=%.3f first_step_ms=%.2f case_cpu_s=%.3f env_x=%.2f real_x=%.2f case_interp_cpu_s=%.3f\n",
+              "process_s=%.3f process_interp_s=%.3f first_step_ms=%.2f case_cpu_s=%.3f env_x=%.2f real_x=%.2f "
+              "case_interp_cpu_s=%.3f\n",
               median(igrf_us), median(rhs_ns), sim_s / steps * 1e6, setup_s, sim_s, csv_s,
-              setup_s + median(with_csv), median(process), median(first_step), ci, median(cpu_env) / ci,
+              setup_s + median(with_csv), median(process), median(process_interp), median(first_step), ci,
+              median(cpu_env) / ci,
               median(cpu_real) / ci, median(cpu_interp));
   return 0;
 }

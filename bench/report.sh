@@ -53,7 +53,7 @@ total_row() { awk -F'|' '/everything/ { gsub(/ /, "", $3); print $3 }' "$1"; }
   echo
   echo "| what | command | measured | target |"
   echo "| --- | --- | --- | --- |"
-  echo "| one 24-h run of \`configs/case4000.json\` as shipped, 1-Hz CSV, process wall | \`build/bench_run $repeats\` (process_s) | **$(key "$tmp/run.txt" process_s) s** (simulation without output $(key "$tmp/run.txt" sim_s) s, with the CSV $(key "$tmp/run.txt" total_s) s) | ≤ 0.30 s |"
+  echo "| one 24-h run of \`configs/case4000.json\` as shipped, 1-Hz CSV, process wall | \`build/bench_run $repeats\` (process_s) | **$(key "$tmp/run.txt" process_s) s** (simulation without output $(key "$tmp/run.txt" sim_s) s, with the CSV $(key "$tmp/run.txt" total_s) s; with \`--set environment_interval_s=5\`, off by default: $(key "$tmp/run.txt" process_interp_s) s) | ≤ 0.30 s |"
   echo "| one 24-h case without time series (campaign mode), CPU, one thread | \`build/bench_run $repeats\` (case_cpu_s) | **$(key "$tmp/run.txt" case_cpu_s) s** (with the interpolated environment of the shipped campaigns, \`environment_interval_s\` 5: $(key "$tmp/run.txt" case_interp_cpu_s) s) | ≤ 0.25 s |"
   echo "| campaign throughput, 24-h cases of \`campaign_acq4000.json\` (as shipped: \`environment_interval_s\` 5), \`--jobs 2\` | \`sunsim campaign --shard 1/25 --jobs 2\` ($ncase cases) | **$per_min cases per minute** | ≥ 400 |"
   echo "| the environment (\`case4000_env\`) and realistic hardware (\`realistic4000\`), CPU as multiples of the ideal case | \`build/bench_run $repeats\` (env_x, real_x) | **$(key "$tmp/run.txt" env_x)×** and **$(key "$tmp/run.txt" real_x)×** | ≤ 2× |"

@@ -47,6 +47,36 @@ constexpr double a_km = units::m_to_km(wgs84::a);  // WGS84 semi-major axis [5]
 constexpr double b_km = units::m_to_km(wgs84::b);  // WGS84 semi-minor axis, a (1 - f) [5]
 constexpr double a2 = a_km * a_km;
 constexpr double b2 = b_km * b_km;
+
+/// Geodetic (height above WGS84 in km, sin and cos of the geodetic colatitude) -> geocentric radius and
+/// colatitude, and the rotation (cd, sd) back to the geodetic frame: the closed form of [2], shared by the
+/// reference and the vectorised single point (the same operations, so the same bits).
+struct Geocentric {
+  double r, st, ct, cd, sd;
+};
+inline __attribute__((always_inline)) Geocentric to_geocentric(double alt_km, double st, double ct) {
+  const double one = a2 * st * st;
+  const double two = b2 * ct * ct;
+  const double three = one + two;
+  const double rho = std::sqrt(three);
+  const double r = std::sqrt(alt_km * (alt_km + 2.0 * rho) + (a2 * one + b2 * two) / three);
+  const double cd = (alt_km + rho) / r;
+  const double sd = (a2 - b2) / rho * ct * st / r;
+  return Geocentric{r, st * cd + ct * sd, ct * cd - st * sd, cd, sd};
+}
+
+/// (cos m phi, sin m phi) by angle addition and (m sin m phi, -m cos m phi), m = 0 .. nmax, interleaved.
+inline __attribute__((always_inline)) void longitude_table(int nmax, double cl, double sl, double* cs, double* mcs) {
+  cs[0] = 1.0;
+  cs[1] = 0.0;
+  mcs[0] = mcs[1] = 0.0;
+  for (int m = 1; m <= nmax; ++m) {
+    cs[2 * m] = cs[2 * m - 2] * cl - cs[2 * m - 1] * sl;
+    cs[2 * m + 1] = cs[2 * m - 1] * cl + cs[2 * m - 2] * sl;
+    mcs[2 * m] = m * cs[2 * m + 1];
+    mcs[2 * m + 1] = -m * cs[2 * m];
+  }
+}
 constexpr int slots = IgrfModel::degree_capacity + 1;  // orders m = 0 .. capacity
 
 constexpr int slot(int n, int m) { return n * (n + 1) / 2 + m; }
@@ -302,15 +332,7 @@ IgrfField IgrfModel::sum_geocentric(std::size_t iv, double dt, double r_km, doub
   const Coef* c = coef_.data() + iv * slot_count;
   alignas(16) double cs[2 * slots];   // (cos m phi, sin m phi) by angle addition
   alignas(16) double mcs[2 * slots];  // (m sin m phi, -m cos m phi)
-  cs[0] = 1.0;
-  cs[1] = 0.0;
-  mcs[0] = mcs[1] = 0.0;
-  for (int m = 1; m <= nmax; ++m) {
-    cs[2 * m] = cs[2 * m - 2] * cl - cs[2 * m - 1] * sl;
-    cs[2 * m + 1] = cs[2 * m - 1] * cl + cs[2 * m - 2] * sl;
-    mcs[2 * m] = m * cs[2 * m + 1];
-    mcs[2 * m + 1] = -m * cs[2 * m];
-  }
+  longitude_table(nmax, cl, sl, cs, mcs);
   // pt: P_n^0 at slot(n, 0), P~_n^m = P_n^m / sin th at slot(n, m >= 1) (step 3 above).
   double pt[slot_count];
   pt[0] = 1.0;
@@ -365,17 +387,9 @@ template <bool Sv>
 IgrfField IgrfModel::eval_geodetic(std::size_t iv, double dt, double alt_km, double st, double ct, double cl,
                                    double sl) const {
   // Geodetic -> geocentric in closed form [2] (WGS84, double precision).
-  const double one = a2 * st * st;
-  const double two = b2 * ct * ct;
-  const double three = one + two;
-  const double rho = std::sqrt(three);
-  const double r = std::sqrt(alt_km * (alt_km + 2.0 * rho) + (a2 * one + b2 * two) / three);
-  const double cd = (alt_km + rho) / r;
-  const double sd = (a2 - b2) / rho * ct * st / r;
-  const double ct_c = ct * cd - st * sd;
-  const double st_c = st * cd + ct * sd;
-  const IgrfField s = sum_geocentric<Sv>(iv, dt, r, st_c, ct_c, cl, sl);
-  return IgrfField{s.x * cd + s.z * sd, s.y, s.z * cd - s.x * sd, 0.0};  // back to the geodetic frame [2]
+  const Geocentric g = to_geocentric(alt_km, st, ct);
+  const IgrfField s = sum_geocentric<Sv>(iv, dt, g.r, g.st, g.ct, cl, sl);
+  return IgrfField{s.x * g.cd + s.z * g.sd, s.y, s.z * g.cd - s.x * g.sd, 0.0};  // back to the geodetic frame [2]
 }
 
 IgrfField IgrfModel::synth(bool sv, double date, int itype, double alt_km, double colat_deg,
@@ -612,37 +626,23 @@ void IgrfModel::batch_avx512(std::size_t count, const Points& p, Vec3* b_n_nT) c
 // No fused multiply-add (-ffp-contract=off, and the AVX2 target has no FMA). Compiled for AVX2 only (point_avx2,
 // chosen at run time as the batched kernels are); a CPU without AVX2 runs the reference.
 
-#if SUNSIM_IGRF_LANES
+#if SUNSIM_IGRF_LANES && SUNSIM_IGRF_AVX2
+// AVX2 (no FMA), chosen at run time. Compiled for the baseline instruction set (SSE2) the same code is slower
+// than the reference (the 4-wide shuffles), so a CPU without AVX2 runs the reference.
 #define SUNSIM_IGRF_LD4(v, p) std::memcpy(&(v), (p), 4 * sizeof(double))
-template <int Variant>
-SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_vectorised(std::size_t iv, double dt, double alt_km, double st0,
-                                                    double ct0, double cl, double sl) const {
+__attribute__((target("avx2"))) Vec3 IgrfModel::point_avx2(std::size_t iv, double dt, double alt_km, double st0,
+                                                           double ct0, double cl, double sl) const {
   using V4 = LanesOf<4>::type;
   using V2 = LanesOf<2>::type;
-  // eval_geodetic: geodetic -> geocentric [2], verbatim.
-  const double one = a2 * st0 * st0;
-  const double two = b2 * ct0 * ct0;
-  const double three = one + two;
-  const double rho = std::sqrt(three);
-  const double r = std::sqrt(alt_km * (alt_km + 2.0 * rho) + (a2 * one + b2 * two) / three);
-  const double cd = (alt_km + rho) / r;
-  const double sd = (a2 - b2) / rho * ct0 * st0 / r;
-  const double ct = ct0 * cd - st0 * sd;  // geocentric colatitude
-  const double st = st0 * cd + ct0 * sd;
+  // eval_geodetic: geodetic -> geocentric [2], the same function.
+  const Geocentric g = to_geocentric(alt_km, st0, ct0);
+  const double r = g.r, ct = g.ct, st = g.st, cd = g.cd, sd = g.sd;  // geocentric colatitude
 
   // sum_geocentric<false>(iv, dt, r, st, ct, cl, sl), the same operations.
   constexpr int nmax = degree_capacity;
   alignas(32) double cs[2 * slots + 2];   // (cos m phi, sin m phi), and a zero pair for m = nmax + 1
   alignas(32) double mcs[2 * slots + 2];  // (m sin m phi, -m cos m phi), idem
-  cs[0] = 1.0;
-  cs[1] = 0.0;
-  mcs[0] = mcs[1] = 0.0;
-  for (int m = 1; m <= nmax; ++m) {
-    cs[2 * m] = cs[2 * m - 2] * cl - cs[2 * m - 1] * sl;
-    cs[2 * m + 1] = cs[2 * m - 1] * cl + cs[2 * m - 2] * sl;
-    mcs[2 * m] = m * cs[2 * m + 1];
-    mcs[2 * m + 1] = -m * cs[2 * m];
-  }
+  longitude_table(nmax, cl, sl, cs, mcs);
   cs[2 * slots] = cs[2 * slots + 1] = mcs[2 * slots] = mcs[2 * slots + 1] = 0.0;
   const double* const gh = pairs_.data() + iv * 2 * pair_stride;  // (g, h) per slot
   const double* const dgh = gh + pair_stride;                     // (dg, dh) per slot
@@ -705,7 +705,8 @@ SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_vectorised(std::size_t iv, double dt, d
       east += V2{te[0], te[1]};
       if (m < n) {
         const V4 ev = ep[q / 2];
-        const V4 epd = q % 2 ? __builtin_shufflevector(ev, ev, 2, 2, 3, 3) : __builtin_shufflevector(ev, ev, 0, 0, 1, 1);
+        const V4 epd =
+            q % 2 ? __builtin_shufflevector(ev, ev, 2, 2, 3, 3) : __builtin_shufflevector(ev, ev, 0, 0, 1, 1);
         const V4 tw = ghc * epd;
         w += V2{tw[0], tw[1]};
         if (m + 1 < n) w += V2{tw[2], tw[3]};
@@ -728,15 +729,6 @@ SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_vectorised(std::size_t iv, double dt, d
   return Vec3(x * cd + z * sd, y, z * cd - x * sd);  // back to the geodetic frame [2]
 }
 #undef SUNSIM_IGRF_LD4
-#endif
-
-#if SUNSIM_IGRF_LANES && SUNSIM_IGRF_AVX2
-// AVX2 (no FMA), chosen at run time. Compiled for the baseline instruction set (SSE2) the same code is slower
-// than the reference (the 4-wide shuffles), so a CPU without AVX2 runs the reference.
-__attribute__((target("avx2"))) Vec3 IgrfModel::point_avx2(std::size_t iv, double dt, double alt_km, double st,
-                                                           double ct, double cl, double sl) const {
-  return point_vectorised<1>(iv, dt, alt_km, st, ct, cl, sl);
-}
 #define SUNSIM_IGRF_POINT_AVX2 1
 #else
 Vec3 IgrfModel::point_avx2(std::size_t iv, double dt, double alt_km, double st, double ct, double cl,

@@ -12,10 +12,10 @@
 // 8. field_ned_nT_batch (the batched, SIMD form) equals field_ned_nT bit for bit on every kernel this CPU runs
 //    (scalar, portable, avx2, avx512, automatic): 100 000 random points along dates 1995-2030, 20 000 with random dates
 //    (groups across epochs), the poles exactly, and the inputs of the 212 official reference vectors.
-// 9. The vectorised single point (field_ned_nT: default, automatic, avx2) equals the previous
-//    single-point code (Kernel::scalar, kept verbatim) bit for bit (memcmp): 10^6 random points of IGRF-13 and
-//    200 000 of IGRF-14 over each table's whole date range, heights 0-2000 km, plus the poles and the equator
-//    exactly, every epoch and the range's ends.
+// 9. The vectorised single point (field_ned_nT: default, automatic, avx2) equals the previous single-point code
+//    (Kernel::scalar, its operations unchanged) bit for bit (memcmp): 10^6 random points of IGRF-13 and 200 000
+//    of IGRF-14 over each table's whole date range, heights 0-2000 km, plus the poles and the equator exactly,
+//    every epoch and the range's ends.
 #include <sys/wait.h>
 
 #include <catch2/catch.hpp>
@@ -664,8 +664,9 @@ TEST_CASE("igrf: the sunsim igrf calculator (real binary)", "[igrf]") {
 namespace {
 
 /// Points of field_ned_nT whose result differs in any bit (memcmp of the three doubles) from the reference's
-/// (Kernel::scalar: the single-point code as it was before the vectorised one, kept verbatim in igrf.cpp as
-/// eval_geodetic<false> and sum_geocentric<false>, the code synth runs), for each forced variant and the default.
+/// (Kernel::scalar: the single-point code as it was before the vectorised one, its operations unchanged in
+/// igrf.cpp as eval_geodetic<false> and sum_geocentric<false>, the code synth runs; the geodetic conversion and
+/// the longitude table are helpers both paths call), for each forced variant and the default.
 struct PointCheck {
   std::vector<IgrfModel::Kernel> kernels;  // besides the default overload
   long points = 0;

@@ -176,12 +176,9 @@ class IgrfModel {
   void batch_avx2(std::size_t count, const Points& p, Vec3* b_n_nT) const;
   void batch_avx512(std::size_t count, const Points& p, Vec3* b_n_nT) const;
 
-  /// The vectorised single point (field_ned_nT): the operations of eval_geodetic<false> on each output, the
-  /// Legendre recurrence of a row computed four orders m at a time, the (g, h) terms two orders at a time, every
-  /// sum added in the reference's order. Defined in igrf.cpp only (inlined into point_avx2, its AVX2 build).
-  template <int Variant>
-  Vec3 point_vectorised(std::size_t iv, double dt, double alt_km, double sin_th, double cos_th, double cos_lon,
-                        double sin_lon) const;
+  /// The vectorised single point (field_ned_nT), built for AVX2: the operations of eval_geodetic<false> on each
+  /// output, the Legendre recurrence of a row computed four orders m at a time, the (g, h) terms two orders at a
+  /// time, every sum added in the reference's order.
   Vec3 point_avx2(std::size_t iv, double dt, double alt_km, double sin_th, double cos_th, double cos_lon,
                   double sin_lon) const;
 

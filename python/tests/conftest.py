@@ -13,6 +13,18 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.fixture
+def sigint_default():
+    """Python's own Ctrl-C handler for the test: a process started with SIGINT ignored (a job put in the
+    background by a non-interactive shell, nohup) inherits SIG_IGN, and Python then installs no handler, so the
+    interrupt tests would test nothing but that. Restored afterwards."""
+    import signal
+
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
 @pytest.fixture(scope="session")
 def root() -> Path:
     return ROOT

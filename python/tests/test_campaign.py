@@ -195,7 +195,7 @@ def test_jobs_of_a_wrong_type_raises_the_cli_message(small, cli, tmp_path, jobs,
     assert not (tmp_path / "py").exists()
 
 
-def test_sigint_stops_a_campaign(root, tmp_path):
+def test_sigint_stops_a_campaign(root, tmp_path, sigint_default):
     path = write_campaign(root, tmp_path, cases=4, duration_s=86400 * 3)  # ~3 s a case
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()

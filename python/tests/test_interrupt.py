@@ -19,7 +19,8 @@ import pytest
 import sunsim
 
 CHILD = r"""
-import sys, sunsim
+import signal, sys, sunsim
+signal.signal(signal.SIGINT, signal.default_int_handler)  # as sigint_default (conftest.py), in the child
 cfg = sunsim.load_config(sys.argv[1], {"duration_s": 86400 * 3})
 ctrl = None
 if sys.argv[2] == "py":
@@ -53,7 +54,7 @@ def test_sigint_in_a_child(root, tmp_path, kind):
     assert os.listdir(tmp_path) == []
 
 
-def test_sigint_in_process(root):
+def test_sigint_in_process(root, sigint_default):
     cfg = sunsim.load_config(root / "configs" / "case4000.json", {"duration_s": 86400 * 3})
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     timer.start()

@@ -67,6 +67,14 @@ target_compile_options(adcs PRIVATE ${SUNSIM_WARNINGS})
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 endif()
+# Precompiled headers (build time only: the same headers, parsed once per target instead of once per file; the
+# cold build of ./test.sh's three passes spent most of its compile time re-parsing Eigen, nlohmann-json, CLI11 and
+# Catch2). igrf.cpp keeps its own flags (-ffp-contract=off), so it is compiled without the library's.
+option(SUNSIM_PCH "Precompile the heavy third-party headers (faster builds; no effect on the code)" ON)
+if(SUNSIM_PCH)
+  target_precompile_headers(adcs PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <string> <vector> <sstream>)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
 add_library(adcs::adcs ALIAS adcs)  # the same name as the installed package's target
 
 # --- app -----------------------------------------------------------------------
@@ -133,6 +141,10 @@ add_dependencies(sunsim sunsim_version)
 target_include_directories(sunsim PRIVATE ${SUNSIM_GENERATED_DIR})
 target_link_libraries(sunsim PRIVATE adcs CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(sunsim PRIVATE ${SUNSIM_WARNINGS})
+if(SUNSIM_PCH)
+  target_precompile_headers(sunsim PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Dense> <string> <vector>
+                            <iostream>)
+endif()
 # The data folder of a binary run from the build tree (the installed one looks beside itself first; see
 # apps/sunsim/paths.cpp for the order).
 target_compile_definitions(sunsim PRIVATE SUNSIM_BUILD_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -150,6 +162,11 @@ if(SUNSIM_BUILD_TESTS)
   target_link_libraries(sunsim_tests PRIVATE adcs Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_include_directories(sunsim_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the config readers, tested directly
   target_compile_options(sunsim_tests PRIVATE ${SUNSIM_WARNINGS})
+  if(SUNSIM_PCH)  # main.cpp compiles Catch2's implementation (CATCH_CONFIG_MAIN before the include): not from the PCH
+    target_precompile_headers(sunsim_tests PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp> <Eigen/Dense> <cmath>
+                              <string> <vector> <sstream> <fstream>)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  endif()
   target_compile_definitions(sunsim_tests PRIVATE
     SUNSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SUNSIM_BINARY="$<TARGET_FILE:sunsim>")

@@ -8,8 +8,9 @@
 #                   browser test (pass 1 ran it; the C++ of `report --html` is checked here by test_report_html)
 #                   and the tests named "(24 h)", whole-day runs (at ASan's speed 5-8 min each; their code paths are
 #                   the 2-h runs' and the model tests', which do run here);
-#   3. build-fuzz/  a smoke of each libFuzzer harness (fuzz/run.sh TARGET 15: the corpus, then 15 s), if clang++
-#                   is present (scripts/setup.sh installs it).
+#   3. build-fuzz-smoke/  a smoke of each libFuzzer harness (fuzz/run.sh TARGET 15: the corpus, then 15 s; built
+#                   unoptimised, SUNSIM_FUZZ_SMOKE=1, which halves its compile time), if clang++ is present
+#                   (scripts/setup.sh installs it).
 # Between 1 and 2, the Python package (python/tests, pytest): a venv build-py/venv made once with the test
 # dependencies from PyPI (installed in the background while pass 1 builds: mostly downloads; log
 # build-py/test-deps.log), the package pip-installed into it (again only when its sources or the version changed;
@@ -96,12 +97,12 @@ fi
 if command -v clang++ >/dev/null 2>&1; then
   for target in config igrf; do
     log="$(mktemp)"
-    if "$root/fuzz/run.sh" "$target" 15 >"$log" 2>&1; then
+    if SUNSIM_FUZZ_BUILD_DIR="$root/build-fuzz-smoke" SUNSIM_FUZZ_SMOKE=1 "$root/fuzz/run.sh" "$target" 15 >"$log" 2>&1; then
       echo "test.sh: fuzz_$target: $(grep -m1 -o 'Done [0-9]* runs in [0-9]* second(s)' "$log"), nothing found"
       rm -f "$log"
     else
       tail -n 40 "$log" >&2
-      echo "test.sh: fuzz_$target found a problem (log: $log; inputs in build-fuzz/artifacts/$target/)" >&2
+      echo "test.sh: fuzz_$target found a problem (log: $log; inputs in build-fuzz-smoke/artifacts/$target/)" >&2
       exit 1
     fi
   done

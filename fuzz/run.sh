@@ -8,6 +8,8 @@
 #   build-fuzz/fuzz/fuzz_TARGET FILE
 # and, once fixed, add it to fuzz/corpus/TARGET/ (tests/test_gate.cpp replays that folder in every ./test.sh).
 # Exit status: 0 when nothing was found, libFuzzer's non-zero status otherwise.
+# SUNSIM_FUZZ_BUILD_DIR: the build folder (default build-fuzz/). SUNSIM_FUZZ_SMOKE=1 configures a new folder
+# unoptimised (-O0, line tables): half the compile time, for ./test.sh's 15-s smoke; fuzz for long without it.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 usage() { sed -n '2,12p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//' >&2; exit 2; }
@@ -20,8 +22,10 @@ command -v clang++ >/dev/null 2>&1 || { echo "fuzz/run.sh: clang++ not found (sc
 
 build="${SUNSIM_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 if [ ! -f "$build/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSUNSIM_FUZZ=ON \
-    -DSUNSIM_BUILD_TESTS=OFF -DSUNSIM_BUILD_BENCH=OFF >/dev/null
+  opt=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
+  [ "${SUNSIM_FUZZ_SMOKE:-0}" = 1 ] && opt=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O0 -gline-tables-only")
+  cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ "${opt[@]}" -DSUNSIM_FUZZ=ON \
+    -DSUNSIM_BUILD_TESTS=OFF -DSUNSIM_BUILD_BENCH=OFF -DSUNSIM_HTML_REPORT=OFF >/dev/null
 fi
 cmake --build "$build" --target "fuzz_$target" -j"$(nproc)" -- --no-print-directory >/dev/null
 

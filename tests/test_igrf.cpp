@@ -40,6 +40,19 @@ namespace {
 using adcs::IgrfField;
 using adcs::IgrfModel;
 
+// Built with AddressSanitizer (GCC defines __SANITIZE_ADDRESS__; Clang has __has_feature).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool sanitized_build = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool sanitized_build = true;
+#else
+constexpr bool sanitized_build = false;
+#endif
+#else
+constexpr bool sanitized_build = false;
+#endif
+
 const std::string igrf13_path = SUNSIM_SOURCE_DIR "/data/igrf13coeffs.txt";
 const std::string igrf14_path = SUNSIM_SOURCE_DIR "/data/igrf14coeffs.txt";
 const std::string vectors_path = SUNSIM_SOURCE_DIR "/tests/data/igrf13_reference_vectors.txt";
@@ -710,7 +723,10 @@ TEST_CASE("igrf: the vectorised field_ned_nT equals the previous single-point co
   for (const std::string& path : {igrf13_path, igrf14_path}) {
     const IgrfModel model = IgrfModel::load(path);
     const double y0 = model.first_epoch(), y1 = model.max_date();
-    const long n_random = path == igrf13_path ? 1000000 : 200000;
+    // Under ASan + UBSan (./test.sh's second pass) a twentieth: the sanitizers check memory and arithmetic on
+    // the same code paths (every special point of (b) still runs), and the full million took 132 s there,
+    // the longest test of that pass; the Release pass runs all of them.
+    const long n_random = (path == igrf13_path ? 1000000 : 200000) / (sanitized_build ? 20 : 1);
     // (a) random points: any date of the table's range (degree-10 and degree-13 intervals, the SV after the
     // last epoch), latitude uniform over the sphere, any longitude, heights 0-2000 km.
     for (long i = 0; i < n_random; ++i) {

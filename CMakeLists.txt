@@ -48,32 +48,54 @@ if(SUNSIM_FUZZ)
 endif()
 
 # --- library -----------------------------------------------------------------
+option(SUNSIM_PCH "Precompile the heavy third-party headers (faster builds; no effect on the code)" ON)
 file(GLOB ADCS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/config/*.cpp
   ${PROJECT_SOURCE_DIR}/src/modes/*.cpp ${PROJECT_SOURCE_DIR}/src/campaign/*.cpp)
-add_library(adcs ${ADCS_SOURCES})
-target_include_directories(adcs PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_include_directories(adcs PRIVATE ${PROJECT_SOURCE_DIR}/src)  # src/config/*.hpp: private headers
-target_link_libraries(adcs
-  PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-          SUNDIALS::sunnonlinsolfixedpoint_shared ERFA::erfa
-          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only: not needed by an installed consumer
-target_compile_options(adcs PRIVATE ${SUNSIM_WARNINGS})
-# The batched IGRF (src/igrf.cpp) is bit-identical to the point-by-point one only if no multiply-add is fused:
-# said explicitly for this file, whatever the compiler's default (GCC's in GNU mode, Clang's: contraction on).
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-endif()
-# Precompiled headers (build time only: the same headers, parsed once per target instead of once per file; the
-# cold build of ./test.sh's three passes spent most of its compile time re-parsing Eigen, nlohmann-json, CLI11 and
-# Catch2). igrf.cpp keeps its own flags (-ffp-contract=off), so it is compiled without the library's.
-option(SUNSIM_PCH "Precompile the heavy third-party headers (faster builds; no effect on the code)" ON)
-if(SUNSIM_PCH)
-  target_precompile_headers(adcs PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <string> <vector> <sstream>)
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# A Python build may link a normal build's library instead of compiling it again (./test.sh does: the cold suite
+# compiled the library once more for the package): SUNSIM_PREBUILT_ADCS, the libadcs.a of a build of these
+# sources (position-independent, below).
+set(SUNSIM_PREBUILT_ADCS "" CACHE FILEPATH "Python builds: link this libadcs.a of a normal build of the same sources")
+if(SUNSIM_PREBUILT_ADCS)
+  if(NOT SUNSIM_PYTHON OR NOT EXISTS "${SUNSIM_PREBUILT_ADCS}")
+    message(FATAL_ERROR "SUNSIM_PREBUILT_ADCS=${SUNSIM_PREBUILT_ADCS}: only with SUNSIM_PYTHON=ON, and the file must exist")
+  endif()
+  add_library(adcs STATIC IMPORTED GLOBAL)
+  set_target_properties(adcs PROPERTIES IMPORTED_LOCATION "${SUNSIM_PREBUILT_ADCS}")
+  target_include_directories(adcs INTERFACE ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(adcs INTERFACE Eigen3::Eigen Threads::Threads
+    SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
+    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared ERFA::erfa)
+else()
+  add_library(adcs ${ADCS_SOURCES})
+  target_include_directories(adcs PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_include_directories(adcs PRIVATE ${PROJECT_SOURCE_DIR}/src)  # src/config/*.hpp: private headers
+  target_link_libraries(adcs
+    PUBLIC Eigen3::Eigen Threads::Threads
+    PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+            SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+            SUNDIALS::sunnonlinsolfixedpoint_shared ERFA::erfa
+            $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only: not needed by an installed consumer
+  target_compile_options(adcs PRIVATE ${SUNSIM_WARNINGS})
+  # The batched IGRF (src/igrf.cpp) is bit-identical to the point-by-point one only if no multiply-add is fused:
+  # said explicitly for this file, whatever the compiler's default (GCC's in GNU mode, Clang's: contraction on).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+  endif()
+  # Precompiled headers (build time only: the same headers, parsed once per target instead of once per file; the
+  # cold build of ./test.sh's three passes spent most of its compile time re-parsing Eigen, nlohmann-json, CLI11 and
+  # Catch2). igrf.cpp keeps its own flags (-ffp-contract=off), so it is compiled without the library's.
+  if(SUNSIM_PCH)
+    target_precompile_headers(adcs PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <string> <vector> <sstream>)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  endif()
+  # Position-independent, so that the Python module can link this very library (SUNSIM_PREBUILT_ADCS); without
+  # semantic interposition the code is the same as the executables' default PIE code (no extra indirection).
+  set_target_properties(adcs PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(adcs PRIVATE -fno-semantic-interposition)
+  endif()
 endif()
 add_library(adcs::adcs ALIAS adcs)  # the same name as the installed package's target
 
@@ -150,7 +172,9 @@ endif()
 target_compile_definitions(sunsim PRIVATE SUNSIM_BUILD_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # --- install: library + package config, headers, app, tables (cmake/SunsimInstall.cmake) ---------------------
-include(${PROJECT_SOURCE_DIR}/cmake/SunsimInstall.cmake)
+if(NOT SUNSIM_PREBUILT_ADCS)  # an imported library is not installed from here
+  include(${PROJECT_SOURCE_DIR}/cmake/SunsimInstall.cmake)
+endif()
 
 # --- tests ---------------------------------------------------------------------
 if(SUNSIM_BUILD_TESTS)

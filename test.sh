@@ -13,7 +13,8 @@
 #                   (scripts/setup.sh installs it).
 # Between 1 and 2, the Python package (python/tests, pytest): a venv build-py/venv made once with the test
 # dependencies from PyPI (installed in the background while pass 1 builds: mostly downloads; log
-# build-py/test-deps.log), the package pip-installed into it (again only when its sources or the version changed;
+# build-py/test-deps.log), the package pip-installed into it, linked with build/libadcs.a (again only when its sources,
+# that library or the version changed;
 # CMake rebuilds incrementally in build-py/cmake-*), then pytest, which compares it with build/sunsim.
 # SUNSIM_TEST_QUICK=1 ./test.sh runs pass 1 and the Python tests only (while editing; CI runs everything);
 # SUNSIM_TEST_ONLY=python ./test.sh builds only build/sunsim and runs the Python tests.
@@ -42,12 +43,16 @@ python_deps() {
 python_tests() {
   local key
   # The package's inputs and the version it reports (git describe, as sunsim --version): reinstall when they change.
+  # The package links build/'s libadcs.a (SUNSIM_PREBUILT_ADCS: the library the C++ tests just tested, not
+  # compiled a second time; a user's `pip install .` compiles it).
   key="$( (git -C "$root" describe --always --dirty --tags 2>/dev/null || true
            cd "$root" && find CMakeLists.txt pyproject.toml cmake src include python/CMakeLists.txt python/src \
-             python/sunsim data configs -type f ! -name '*.pyc' | LC_ALL=C sort | xargs sha1sum) | sha1sum)"
+             python/sunsim data configs -type f ! -name '*.pyc' | LC_ALL=C sort | xargs sha1sum
+           sha1sum "$build/libadcs.a") | sha1sum)"
   if [ "$(cat "$venv/.sunsim-installed" 2>/dev/null)" != "$key" ]; then
     local t0=$SECONDS
-    "$venv/bin/python" -m pip install -q --no-build-isolation --force-reinstall --no-deps "$root"
+    "$venv/bin/python" -m pip install -q --no-build-isolation --force-reinstall --no-deps \
+      -C cmake.define.SUNSIM_PREBUILT_ADCS="$build/libadcs.a" "$root"
     echo "$key" >"$venv/.sunsim-installed"
     echo "test.sh: python: sunsim built and installed into $venv in $((SECONDS - t0)) s"
   fi
@@ -57,7 +62,7 @@ python_tests() {
 if [ "${SUNSIM_TEST_ONLY:-}" = python ]; then
   "$root/scripts/setup.sh"
   [ -f "$build/CMakeCache.txt" ] || cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$build" -j"$(nproc)" --target sunsim -- --no-print-directory >/dev/null
+  cmake --build "$build" -j"$(nproc)" --target sunsim adcs -- --no-print-directory >/dev/null
   python_deps || exit 1
   python_tests
   exit 0

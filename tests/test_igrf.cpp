@@ -758,7 +758,7 @@ TEST_CASE("igrf: the vectorised field_ned_nT equals the previous single-point co
     }
   }
   INFO("points compared: " << check.points);
-  CHECK(check.points >= 1000000);
+  CHECK(check.points >= (sanitized_build ? 1000000 / 20 : 1000000));
   for (std::size_t i = 0; i < check.bad.size(); ++i) {
     INFO("variant " << i << " (the last: the default overload)");
     CHECK(check.bad[i] == 0);

@@ -55,6 +55,10 @@ file(GLOB ADCS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJE
 # compiled the library once more for the package): SUNSIM_PREBUILT_ADCS, the libadcs.a of a build of these
 # sources (position-independent, below).
 set(SUNSIM_PREBUILT_ADCS "" CACHE FILEPATH "Python builds: link this libadcs.a of a normal build of the same sources")
+# What the library links (the built one privately, an imported one through its interface).
+set(ADCS_LINKED_LIBS SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
+    SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared
+    ERFA::erfa)
 if(SUNSIM_PREBUILT_ADCS)
   if(NOT SUNSIM_PYTHON OR NOT EXISTS "${SUNSIM_PREBUILT_ADCS}")
     message(FATAL_ERROR "SUNSIM_PREBUILT_ADCS=${SUNSIM_PREBUILT_ADCS}: only with SUNSIM_PYTHON=ON, and the file must exist")
@@ -62,9 +66,7 @@ if(SUNSIM_PREBUILT_ADCS)
   add_library(adcs STATIC IMPORTED GLOBAL)
   set_target_properties(adcs PROPERTIES IMPORTED_LOCATION "${SUNSIM_PREBUILT_ADCS}")
   target_include_directories(adcs INTERFACE ${PROJECT_SOURCE_DIR}/include)
-  target_link_libraries(adcs INTERFACE Eigen3::Eigen Threads::Threads
-    SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
-    SUNDIALS::sunlinsoldense_shared SUNDIALS::sunnonlinsolfixedpoint_shared ERFA::erfa)
+  target_link_libraries(adcs INTERFACE Eigen3::Eigen Threads::Threads ${ADCS_LINKED_LIBS})
 else()
   add_library(adcs ${ADCS_SOURCES})
   target_include_directories(adcs PUBLIC
@@ -73,9 +75,7 @@ else()
   target_include_directories(adcs PRIVATE ${PROJECT_SOURCE_DIR}/src)  # src/config/*.hpp: private headers
   target_link_libraries(adcs
     PUBLIC Eigen3::Eigen Threads::Threads
-    PRIVATE SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared
-            SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-            SUNDIALS::sunnonlinsolfixedpoint_shared ERFA::erfa
+    PRIVATE ${ADCS_LINKED_LIBS}
             $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only: not needed by an installed consumer
   target_compile_options(adcs PRIVATE ${SUNSIM_WARNINGS})
   # The batched IGRF (src/igrf.cpp) is bit-identical to the point-by-point one only if no multiply-add is fused:
@@ -83,15 +83,16 @@ else()
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   endif()
-  # Precompiled headers (build time only: the same headers, parsed once per target instead of once per file; the
-  # cold build of ./test.sh's three passes spent most of its compile time re-parsing Eigen, nlohmann-json, CLI11 and
-  # Catch2). igrf.cpp keeps its own flags (-ffp-contract=off), so it is compiled without the library's.
+  # Precompiled headers (build time only: the same headers, parsed once per target instead of once per file;
+  # about 12 % off a cold Release build, where code generation rather than parsing takes most of the time).
+  # igrf.cpp keeps its own flags (-ffp-contract=off), so it is compiled without the library's.
   if(SUNSIM_PCH)
     target_precompile_headers(adcs PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <string> <vector> <sstream>)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
   # Position-independent, so that the Python module can link this very library (SUNSIM_PREBUILT_ADCS); without
-  # semantic interposition the code is the same as the executables' default PIE code (no extra indirection).
+  # semantic interposition calls inside the library stay direct and inlinable as in PIE code (a campaign case:
+  # +0.2 % instructions, its time unchanged).
   set_target_properties(adcs PROPERTIES POSITION_INDEPENDENT_CODE ON)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(adcs PRIVATE -fno-semantic-interposition)

@@ -62,7 +62,7 @@ python_tests() {
 if [ "${SUNSIM_TEST_ONLY:-}" = python ]; then
   "$root/scripts/setup.sh"
   [ -f "$build/CMakeCache.txt" ] || cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$build" -j"$(nproc)" --target sunsim adcs -- --no-print-directory >/dev/null
+  cmake --build "$build" -j"$(nproc)" --target sunsim -- --no-print-directory >/dev/null  # and libadcs.a
   python_deps || exit 1
   python_tests
   exit 0

@@ -12,7 +12,8 @@
 //   process_interp_s  the same with --set environment_interval_s=5 (the interpolated environment, a user's
 //                 choice: off by default), run right after it in each repeat
 //   first_step_ms from the start of loading the config to the first control step (the start-up row)
-//   case_cpu_s    one 24-h case as a campaign runs it: no time series, the environment inline, one thread; CPU s
+//   case_cpu_s    one 24-h case as a campaign runs it: no time series (its 1-Hz rows to a campaign's envelope,
+//                 which reads their light part), the environment inline, one thread; CPU s
 //   env_x, real_x the same for case4000_env.json and realistic4000.json, as multiples of case_cpu_s
 //   case_interp_cpu_s  case_cpu_s with environment_interval_s = 5 (the interpolated environment of the shipped
 //                 campaigns)
@@ -30,6 +31,7 @@
 
 #include "adcs/config.hpp"
 #include "adcs/dynamics.hpp"
+#include "adcs/envelope.hpp"
 #include "adcs/igrf.hpp"
 #include "adcs/output.hpp"
 #include "adcs/units.hpp"
@@ -65,9 +67,9 @@ double case_cpu(const std::string& src, const std::string& name, const std::stri
   const IgrfModel igrf = IgrfModel::load(rc.igrf_coeffs);
   RunOptions opt;
   opt.environment_ahead = false;
-  Drop drop;
+  EnvelopeSink envelope(rc.scenario.duration, 240);  // what a campaign's case keeps of its rows (light samples)
   const double c0 = thread_cpu_s();
-  run_simulation(rc.scenario, igrf, drop, opt);
+  run_simulation(rc.scenario, igrf, envelope, opt);
   return thread_cpu_s() - c0;
 }
 double median(std::vector<double> v) {

@@ -198,7 +198,11 @@ double Environment::shadow(const Vec3& r_i, const Vec3& s_i, double sun_distance
 }
 
 EnvironmentStream::EnvironmentStream(const Environment& env, double dt, long n, bool ahead, long every)
-    : env_(env), dt_(dt), n_(n), ahead_(ahead), every_(std::max(1L, every)) {
+    : EnvironmentStream(env, dt, n, ahead, every, Reads{}) {}
+
+EnvironmentStream::EnvironmentStream(const Environment& env, double dt, long n, bool ahead, long every,
+                                     const Reads& reads)
+    : env_(env), dt_(dt), n_(n), ahead_(ahead), every_(std::max(1L, every)), reads_(reads) {
   const long span = nodes - 1;  // a stencil's intervals
   if (every_ > 1 && n_ < span * every_) every_ = 1;  // shorter than one stencil's intervals: exact
   if (every_ > 1 && n_ % every_ != 0)
@@ -291,6 +295,9 @@ std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) 
   std::vector<EnvironmentSample> knots(tk.size());
   env_.at_many(tk.data(), tk.size(), knots.data());
   const bool fixed_sun = env_.settings().sun_model == SunModel::fixed_at_epoch;  // constant: copied, not interpolated
+  // what every sample needs (Reads): the shadow function needs the position; the rest only in complete samples
+  const bool orbit = reads_.orbit || env_.settings().eclipse_model != EclipseModel::none;
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i = 0; i < n; ++i) {
     const long k = k0 + static_cast<long>(i);
     if (k % every_ == 0) {  // a knot: exact
@@ -301,11 +308,19 @@ std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) 
     const EnvironmentSample* e = &knots[static_cast<std::size_t>(s0 - j0)];
     const double* w = weights_[static_cast<std::size_t>(k - s0 * every_)].data();
     EnvironmentSample& o = out[i];
-    mix<3>(w, e, o.orbit.r_i.data(), [](const EnvironmentSample& x) { return x.orbit.r_i.data(); });
-    mix<3>(w, e, o.orbit.v_i.data(), [](const EnvironmentSample& x) { return x.orbit.v_i.data(); });
+    const bool full = reads_.full_every > 0 && (k % reads_.full_every == 0 || k == n_);
+    if (full || orbit) {
+      mix<3>(w, e, o.orbit.r_i.data(), [](const EnvironmentSample& x) { return x.orbit.r_i.data(); });
+      mix<3>(w, e, o.orbit.v_i.data(), [](const EnvironmentSample& x) { return x.orbit.v_i.data(); });
+    } else {
+      o.orbit.r_i.setConstant(nan);
+      o.orbit.v_i.setConstant(nan);
+    }
     mix<3>(w, e, o.b_i.data(), [](const EnvironmentSample& x) { return x.b_i.data(); });
-    mix<9>(w, e, o.D_e_i.data(), [](const EnvironmentSample& x) { return x.D_e_i.data(); });
-    mix<1>(w, e, &o.density, [](const EnvironmentSample& x) { return &x.density; });
+    if (full || reads_.frame) mix<9>(w, e, o.D_e_i.data(), [](const EnvironmentSample& x) { return x.D_e_i.data(); });
+    else o.D_e_i.setConstant(nan);
+    if (full || reads_.density) mix<1>(w, e, &o.density, [](const EnvironmentSample& x) { return &x.density; });
+    else o.density = nan;
     if (fixed_sun) {  // the weights sum to 1 only to rounding: a constant is copied
       o.s_i = e[0].s_i;
       o.sun_distance = e[0].sun_distance;
@@ -314,7 +329,7 @@ std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) 
       mix<1>(w, e, &o.sun_distance, [](const EnvironmentSample& x) { return &x.sun_distance; });
       o.s_i.normalize();
     }
-    o.orbit.nu = o.orbit.E = o.orbit.M = std::numeric_limits<double>::quiet_NaN();
+    o.orbit.nu = o.orbit.E = o.orbit.M = nan;
     o.anomalies_pending = true;
     o.sun_fraction = env_.shadow(o.orbit.r_i, o.s_i, o.sun_distance);
   }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include <Eigen/Eigenvalues>
@@ -147,11 +148,18 @@ DisturbanceEnvironment disturbance_environment(const EnvironmentSample& e0, cons
 /// The output row of control sample t (every output_dt).
 Sample make_sample(double t, const EnvironmentSample& env, const Vec4& q, const Mat3& D_b_i, const double* x,
                    const Vec3& s_b, const Vec3& b_b, const Vec3& tau_applied, const ActuatorCommands& act,
-                   const MetricsSample& m, const SensorReadings& y, const Scenario& sc) {
+                   const MetricsSample& m, const SensorReadings& y, const Scenario& sc, bool light) {
   Sample s;
   s.t = t;
-  s.orbit = env.orbit;
-  if (env.anomalies_pending) osculating_anomalies(s.orbit);  // the stream leaves them to the output rows
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  if (light) {
+    s.orbit.r_i.setConstant(nan);
+    s.orbit.v_i.setConstant(nan);
+    s.orbit.nu = s.orbit.M = s.orbit.E = nan;
+  } else {
+    s.orbit = env.orbit;
+    if (env.anomalies_pending) osculating_anomalies(s.orbit);  // the stream leaves them to the output rows
+  }
   s.q_b_i = q;
   s.w_b_bi = Vec3(x[4], x[5], x[6]);
   s.s_b = s_b;
@@ -162,8 +170,12 @@ Sample make_sample(double t, const EnvironmentSample& env, const Vec4& q, const 
   s.b_b = b_b;
   s.tau_mtq_b = mtq_torque(act.m_mtq_b, b_b);
   s.m_mtq_b = act.m_mtq_b;
-  s.euler_b_i = euler_zyx_from_dcm(D_b_i);
-  s.euler_b_e = euler_zyx_from_dcm(D_b_i * env.D_e_i.transpose());
+  if (light) {
+    s.euler_b_i = s.euler_b_e = EulerZYX{nan, nan, nan};
+  } else {
+    s.euler_b_i = euler_zyx_from_dcm(D_b_i);
+    s.euler_b_e = euler_zyx_from_dcm(D_b_i * env.D_e_i.transpose());
+  }
   s.s_i = env.s_i;
   s.sun_fraction = env.sun_fraction;
   s.tau_gg_b = m.tau_gg_b;
@@ -219,10 +231,16 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
   const long progress_every = std::max(1L, n_steps / 200);
   const double rate = 1.0 / sc.control_dt;  // t = k / rate: 2477.6 rather than 24776 * 0.1 = 2477.6000000000004
   const long env_every = sc.env_interval > 0 ? std::lround(sc.env_interval / sc.control_dt) : 1;
-  EnvironmentStream env_stream(environment, sc.control_dt, n_steps, opt.environment_ahead, env_every);
-  RunMetrics metrics(sc.control_dt, sc.wheels.Omega_max, env_stream.at(0).s_i);
   const bool wheel_model = sc.wheel_imperfections.any(), coil_model = sc.coil_imperfections.any();
   const bool disturbed = sc.disturbances.any();
+  // what the loop reads of every sample: the orbit and the density for the disturbances; D_e_i in output rows only
+  EnvironmentStream::Reads reads;
+  reads.orbit = reads.density = disturbed;
+  reads.frame = false;
+  const bool light = sink.content() == SampleSink::Content::light;
+  reads.full_every = light ? 0 : out_every;
+  EnvironmentStream env_stream(environment, sc.control_dt, n_steps, opt.environment_ahead, env_every, reads);
+  RunMetrics metrics(sc.control_dt, sc.wheels.Omega_max, env_stream.at(0).s_i);
 
   for (long k = 0;; ++k) {
     const double t = static_cast<double>(k) / rate;
@@ -264,7 +282,7 @@ Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& si
                            dist.gg, dist.rmd, dist.aero, dist.srp};
     metrics.add(ms);
     if (k % out_every == 0 || k == n_steps)
-      sink.on_sample(make_sample(t, env, q, D_b_i, x, s_b, D_b_i * env.b_i, tau_applied, act, ms, y, sc));
+      sink.on_sample(make_sample(t, env, q, D_b_i, x, s_b, D_b_i * env.b_i, tau_applied, act, ms, y, sc, light));
     if (opt.progress && k % progress_every == 0)
       opt.progress(n_steps ? static_cast<double>(k) / n_steps : 1.0, t, opt.progress_user);
     if (k == n_steps) break;

@@ -254,3 +254,47 @@ TEST_CASE("the interpolated environment stream is within its stated error over a
   CHECK_THROWS_WITH(scenario("case4000", {"environment_interval_s=7"}), Catch::Contains("environment_interval_s"));
   CHECK_THROWS_WITH(scenario("case4000", {"environment_interval_s=3.7"}), Catch::Contains("divides duration_s"));
 }
+
+TEST_CASE("the interpolated stream interpolates only what a run reads and with the same bits", "[environment]") {
+  // EnvironmentStream::Reads: the field, the Sun and the shadow at every sample; the orbit, D_e_i and the
+  // density only where asked, at the complete samples (every full_every-th, the last) and at the knots; NaN
+  // elsewhere. Against the stream that interpolates everything: the same bits wherever a value is given.
+  // case4000: the fixed Sun, no eclipse; case4000_env: SGP4, the moving Sun, an eclipse model (the shadow
+  // function needs the position, so the orbit is interpolated at every sample there), the drag's density.
+  for (const char* name : {"case4000", "case4000_env"}) {
+    const Scenario sc = scenario(name, {"duration_s=2000"});
+    const Environment env(environment_settings(sc), igrf());
+    const long n = 20000, every = 50;
+    for (const long full_every : {10L, 0L}) {
+      EnvironmentStream all(env, sc.control_dt, n, false, every);
+      EnvironmentStream::Reads r;
+      r.orbit = r.frame = r.density = false;
+      r.full_every = full_every;
+      EnvironmentStream some(env, sc.control_dt, n, true, every, r);
+      const bool eclipse = sc.eclipse_model != EclipseModel::none;
+      long bad = 0, nan_orbit = 0, nan_frame = 0, nan_density = 0, partial = 0;
+      for (long k = 0; k <= n; ++k) {
+        const EnvironmentSample& a = all.at(k);
+        const EnvironmentSample& b = some.at(k);
+        const bool complete = k % every == 0 || (full_every > 0 && (k % full_every == 0 || k == n));
+        partial += !complete;
+        bool ok = a.b_i == b.b_i && a.s_i == b.s_i && a.sun_distance == b.sun_distance &&
+                  a.sun_fraction == b.sun_fraction && a.anomalies_pending == b.anomalies_pending;
+        if (complete || eclipse) ok = ok && a.orbit.r_i == b.orbit.r_i && a.orbit.v_i == b.orbit.v_i;
+        else nan_orbit += std::isnan(b.orbit.r_i.x()) && std::isnan(b.orbit.v_i.z());
+        if (complete) ok = ok && a.D_e_i == b.D_e_i && a.density == b.density;
+        else {
+          nan_frame += std::isnan(b.D_e_i(1, 2));
+          nan_density += std::isnan(b.density);
+        }
+        bad += !ok;
+      }
+      INFO(name << ", full_every " << full_every);
+      CHECK(bad == 0);
+      CHECK(partial == (full_every > 0 ? n - n / 10 : n - n / every));  // the samples not complete
+      CHECK(nan_orbit == (eclipse ? 0 : partial));
+      CHECK(nan_frame == partial);
+      CHECK(nan_density == partial);
+    }
+  }
+}

@@ -12,6 +12,8 @@
 // 4. Unloading: holding the Sun pointing with 500 RPM on each wheel, the chosen k_mtr (< 0) makes the wheel
 //    momentum decay over one orbit, while the opposite sign does not (the sign trap of the spec).
 // 5. RK4 at the control step and CVODE at tight tolerance give the same 10-minute run (independent methods).
+// 6. A sink that reads the light samples (SampleSink::Content::light, a campaign's envelope) gets every field
+//    but the orbit and the Euler angles with the bits a full sink gets, those NaN, and the same summary.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
@@ -180,4 +182,57 @@ TEST_CASE("case4000_env meets its table in the real environment (24 h)", "[simul
     CHECK(w < units::rpm_to_rad_s(300));
   }
   CHECK(s.max_dist_torque > 1e-4);  // the disturbances are on (gravity gradient ~3.6e-4 N m)
+}
+
+namespace {
+struct CollectLight final : SampleSink {
+  std::vector<Sample> rows;
+  void on_sample(const Sample& s) override { rows.push_back(s); }
+  Content content() const override { return Content::light; }
+};
+bool same_light_part(const Sample& a, const Sample& b) {
+  return a.t == b.t && a.q_b_i == b.q_b_i && a.w_b_bi == b.w_b_bi && a.s_b == b.s_b && a.point_err == b.point_err &&
+         a.tau_rw_b == b.tau_rw_b && a.Omega_rw == b.Omega_rw && a.h_rw_norm == b.h_rw_norm && a.b_b == b.b_b &&
+         a.tau_mtq_b == b.tau_mtq_b && a.m_mtq_b == b.m_mtq_b && a.s_i == b.s_i && a.sun_fraction == b.sun_fraction &&
+         a.tau_gg_b == b.tau_gg_b && a.tau_rmd_b == b.tau_rmd_b && a.tau_aero_b == b.tau_aero_b &&
+         a.tau_srp_b == b.tau_srp_b && a.meas_s_b == b.meas_s_b && a.sun_valid == b.sun_valid &&
+         a.meas_w_b_bi == b.meas_w_b_bi && a.meas_b_b == b.meas_b_b && a.mode == b.mode;
+}
+bool nan_rest(const Sample& s) {
+  return s.orbit.r_i.array().isNaN().all() && s.orbit.v_i.array().isNaN().all() && std::isnan(s.orbit.nu) &&
+         std::isnan(s.orbit.M) && std::isnan(s.orbit.E) && std::isnan(s.euler_b_i.yaw) && std::isnan(s.euler_b_i.pitch) &&
+         std::isnan(s.euler_b_i.roll) && std::isnan(s.euler_b_e.yaw) && std::isnan(s.euler_b_e.pitch) &&
+         std::isnan(s.euler_b_e.roll);
+}
+}  // namespace
+
+TEST_CASE("a light sink gets the light part of every row with the full rows' bits", "[simulation]") {
+  // the exact and the interpolated environment (whose orbit and frame a light run does not interpolate), the
+  // assignment's case and the environment's (SGP4, the moving Sun, the eclipse, the disturbance torques)
+  const std::vector<std::vector<std::string>> runs = {{"duration_s=600"},
+                                                      {"duration_s=600", "environment_interval_s=5"}};
+  for (const char* name : {"case4000", "case4000_env"})
+    for (const auto& sets : runs) {
+      const Scenario sc = scenario(name, sets);
+      Collect full;
+      CollectLight light;
+      const Summary a = run_simulation(sc, igrf(), full);
+      const Summary b = run_simulation(sc, igrf(), light);
+      INFO(name << " " << sets.back());
+      REQUIRE(full.rows.size() == 601);
+      REQUIRE(light.rows.size() == full.rows.size());
+      long same = 0, nan = 0;
+      for (std::size_t i = 0; i < full.rows.size(); ++i) {
+        same += same_light_part(full.rows[i], light.rows[i]);
+        nan += nan_rest(light.rows[i]);
+      }
+      CHECK(same == 601);
+      CHECK(nan == 601);
+      CHECK(!nan_rest(full.rows[300]));
+      CHECK(a.t_acq_1deg == b.t_acq_1deg);
+      CHECK(a.max_point_err_after_acq == b.max_point_err_after_acq);
+      CHECK(a.wheel_speed_norm_6h == b.wheel_speed_norm_6h);
+      CHECK(a.final_point_err == b.final_point_err);
+      CHECK(a.rhs_evals == b.rhs_evals);
+    }
 }

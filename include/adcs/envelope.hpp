@@ -23,6 +23,7 @@ class EnvelopeSink : public SampleSink {
  public:
   EnvelopeSink(double duration, int bins);
   void on_sample(const Sample& s) override;
+  Content content() const override { return Content::light; }  // t, the pointing error, the wheel speeds
   /// values[q * bins + b]; -1 for a bin without a sample.
   const std::vector<double>& values() const { return v_; }
 

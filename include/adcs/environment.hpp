@@ -128,7 +128,19 @@ class EnvironmentStream {
   /// closer knots; the quintic's own share is ~2e-8 nT inside, ~1e-7 nT in the end intervals); a cubic needs
   /// knots 1 s apart for that (at 5 s: 3.6e-9 relative).
   static constexpr long nodes = 6;
+  /// What a run reads at every sample (every > 1): the field, the Sun's direction and distance and the shadow
+  /// function always; the orbit (position, velocity), D_e_i and the density only where these say so. At the
+  /// other samples those are not interpolated and are NaN, except at the samples k with k % full_every == 0
+  /// and the last (a run's output rows), which are complete, and at the exact knots. The default reads everything everywhere. The
+  /// values interpolated are the same bits whatever is asked (each quantity's sums are its own).
+  struct Reads {
+    bool orbit = true;    // r_i, v_i (the disturbance torques)
+    bool frame = true;    // D_e_i (output only in the run loop)
+    bool density = true;  // the drag
+    long full_every = 1;  // complete samples: these, the exact knots and the last (<= 0: the knots alone)
+  };
   EnvironmentStream(const Environment& env, double dt, long n, bool ahead = true, long every = 1);
+  EnvironmentStream(const Environment& env, double dt, long n, bool ahead, long every, const Reads& reads);
   ~EnvironmentStream();
   /// Sample k; k must not decrease between calls. The reference stays valid until the next call.
   const EnvironmentSample& at(long k);
@@ -143,6 +155,7 @@ class EnvironmentStream {
   long n_;
   bool ahead_;
   long every_;
+  Reads reads_;
   std::vector<std::array<double, nodes>> weights_;  // every_ > 1: the nodes' weights at offset o / every_
   long cur_block_ = 0;
   long cur_start_ = 0, cur_end_ = first_block;  // the samples [cur_start_, cur_end_) of cur_

@@ -95,6 +95,13 @@ class SampleSink {
  public:
   virtual ~SampleSink() = default;
   virtual void on_sample(const Sample& s) = 0;
+  /// What the sink reads (asked once a run): the whole Sample (the default), or its light part only: every
+  /// field but the orbit (r_i, v_i and the anomalies) and the two sets of Euler angles, which are NaN then.
+  /// Those cost an output row the osculating elements' and the angles' transcendental functions, and the
+  /// interpolated environment its orbit and frame (a campaign's envelope reads the pointing error and the
+  /// wheel speeds alone). The other fields are the same bits either way.
+  enum class Content { full, light };
+  virtual Content content() const { return Content::full; }
 };
 
 /// Progress report (fraction done in [0, 1]); may be null.

@@ -74,6 +74,7 @@ class CaseSink : public SampleSink {
     env_.on_sample(s);
     if (csv_ && n_++ % every_ == 0) csv_->on_sample(s);
   }
+  Content content() const override { return csv_ ? csv_->content() : env_.content(); }
 
  private:
   EnvelopeSink& env_;

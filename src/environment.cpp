@@ -83,6 +83,7 @@ double Environment::tle_offset() const { return src_->tsince0; }
 void Environment::orbit_and_point(double t, EnvironmentSample& env, FieldPoint& fp) const {
   if (src_->two_body) {
     env.orbit = src_->two_body->at(t);
+    env.anomalies_pending = false;
   } else {
     const Sgp4State st = src_->sgp4->at(src_->tsince0 + t);
     if (st.error)
@@ -179,7 +180,7 @@ void Environment::complete(double t, const FieldPoint& fp, const Vec3& b_n_nT, E
     env.s_i = d / env.sun_distance;
   }
   env.sun_fraction = s_.eclipse_model == EclipseModel::none ? 1.0 : shadow_function(s_.eclipse_model, env.orbit.r_i, r_sun_i);
-  if (s_.density) env.density = exponential_density(fp.h);
+  env.density = s_.density ? exponential_density(fp.h) : 0.0;
 }
 
 long EnvironmentStream::block_start(long b) {
@@ -213,7 +214,7 @@ EnvironmentStream::EnvironmentStream(const Environment& env, double dt, long n, 
     for (long o = 0; o < span * every_; ++o)
       lagrange_weights(static_cast<double>(o) / static_cast<double>(every_), weights_[static_cast<std::size_t>(o)].data());
   }
-  cur_ = compute(0);
+  compute(0, cur_);
   if (ahead_) launch_ahead();
 }
 
@@ -225,7 +226,15 @@ EnvironmentStream::~EnvironmentStream() {
 void EnvironmentStream::launch_ahead() {
   while (static_cast<long>(next_.size()) < blocks_ahead && block_start(launched_ + 1) <= n_) {
     ++launched_;
-    next_.push_back(std::async(std::launch::async, &EnvironmentStream::compute, this, launched_));
+    std::vector<EnvironmentSample> buf;
+    if (!spare_.empty()) {
+      buf = std::move(spare_.back());
+      spare_.pop_back();
+    }
+    next_.push_back(std::async(std::launch::async, [this, b = launched_, buf = std::move(buf)]() mutable {
+      compute(b, buf);
+      return std::move(buf);
+    }));
   }
 }
 
@@ -235,9 +244,10 @@ const EnvironmentSample& EnvironmentStream::at(long k) {
     cur_start_ = cur_end_;
     cur_end_ = block_start(cur_block_ + 1);
     if (!ahead_) {
-      cur_ = compute(cur_block_);
+      compute(cur_block_, cur_);
       continue;
     }
+    spare_.push_back(std::move(cur_));
     cur_ = next_.front().get();  // rethrows what the worker threw (the blocks in order: the first failure first)
     next_.pop_front();
     launch_ahead();
@@ -245,15 +255,14 @@ const EnvironmentSample& EnvironmentStream::at(long k) {
   return cur_[static_cast<std::size_t>(k - cur_start_)];
 }
 
-std::vector<EnvironmentSample> EnvironmentStream::compute(long b) const {
+void EnvironmentStream::compute(long b, std::vector<EnvironmentSample>& out) const {
   const long k0 = block_start(b), k1 = std::min(n_ + 1, block_start(b + 1));
-  if (every_ > 1) return interpolate(k0, k1);
+  if (every_ > 1) return interpolate(k0, k1, out);
   const std::size_t n = static_cast<std::size_t>(std::max(0L, k1 - k0));
   std::vector<double> t(n);
   for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<double>(k0 + static_cast<long>(i)) * dt_;
-  std::vector<EnvironmentSample> out(n);
+  out.resize(n);
   env_.at_many(t.data(), n, out.data());
-  return out;
 }
 
 void EnvironmentStream::lagrange_weights(double x, double* w) {
@@ -280,10 +289,10 @@ inline void mix(const double* w, const EnvironmentSample* e, double* out, Get ge
 }
 }  // namespace
 
-std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) const {
+void EnvironmentStream::interpolate(long k0, long k1, std::vector<EnvironmentSample>& out) const {
   const std::size_t n = static_cast<std::size_t>(std::max(0L, k1 - k0));
-  std::vector<EnvironmentSample> out(n);
-  if (n == 0) return out;
+  out.resize(n);
+  if (n == 0) return;
   // the exact samples (knots j: sample j every_) whose stencils (`nodes` knots, centred on the sample's
   // interval; at the ends the first or last `nodes`) cover [k0, k1)
   const long last = n_ / every_;  // the last knot: sample n_
@@ -333,7 +342,6 @@ std::vector<EnvironmentSample> EnvironmentStream::interpolate(long k0, long k1) 
     o.anomalies_pending = true;
     o.sun_fraction = env_.shadow(o.orbit.r_i, o.s_i, o.sun_distance);
   }
-  return out;
 }
 
 }  // namespace adcs

@@ -146,9 +146,10 @@ class EnvironmentStream {
   const EnvironmentSample& at(long k);
 
  private:
-  std::vector<EnvironmentSample> compute(long b) const;
+  /// Block b into `out` (resized; its storage reused: every field of every sample is written).
+  void compute(long b, std::vector<EnvironmentSample>& out) const;
   void launch_ahead();  // keeps blocks_ahead blocks in flight (ahead_)
-  std::vector<EnvironmentSample> interpolate(long k0, long k1) const;  // samples [k0, k1) with every_ > 1
+  void interpolate(long k0, long k1, std::vector<EnvironmentSample>& out) const;  // [k0, k1), every_ > 1
   static void lagrange_weights(double x, double* w);                  // at x for the nodes 0 .. nodes - 1
   const Environment& env_;
   double dt_;
@@ -161,6 +162,9 @@ class EnvironmentStream {
   long cur_start_ = 0, cur_end_ = first_block;  // the samples [cur_start_, cur_end_) of cur_
   std::vector<EnvironmentSample> cur_;
   std::deque<std::future<std::vector<EnvironmentSample>>> next_;  // blocks cur_block_ + 1, + 2, ...
+  /// The storage of blocks used up, for the next ones: a fresh block's ~0.9 MB were value-initialised (zeroed)
+  /// and page-faulted anew each time, half the time of a campaign case's interpolated stream.
+  std::vector<std::vector<EnvironmentSample>> spare_;
   long launched_ = 0;                                             // the last block launched
 };
 

@@ -82,6 +82,10 @@ else()
   # said explicitly for this file, whatever the compiler's default (GCC's in GNU mode, Clang's: contraction on).
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+    # and the plant's period in SIMD lanes (plant_pair.cpp) is bit-identical to the scalar right-hand side and
+    # RK4 (dynamics.cpp, integrator.cpp) only if neither fuses one (with an FMA target, -march=native)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/plant_pair.cpp ${PROJECT_SOURCE_DIR}/src/dynamics.cpp
+                                ${PROJECT_SOURCE_DIR}/src/integrator.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   endif()
   # Precompiled headers (build time only: the same headers, parsed once per target instead of once per file;
   # about 12 % off a cold Release build, where code generation rather than parsing takes most of the time).

@@ -276,7 +276,7 @@ class Rk4Integrator final : public Integrator {
     const double span = t1 - t_;
     if (span > 0) {
       // Equal steps no longer than h_max (1 + step_slack).
-      const long m = std::max(1L, static_cast<long>(std::ceil(span / h_max_ - step_slack)));
+      const long m = rk4_steps(span);
       const double h = span / static_cast<double>(m);
       for (long j = 0; j < m; ++j) step(t_ + h * static_cast<double>(j), h);
       for (int i = 0; i < n_; ++i)
@@ -288,6 +288,15 @@ class Rk4Integrator final : public Integrator {
     std::copy(x_.begin(), x_.end(), x);
   }
   IntegratorStats stats() const override { return {steps_, evals_, restarts_}; }
+  long rk4_steps(double span) const override {
+    return span > 0 ? std::max(1L, static_cast<long>(std::ceil(span / h_max_ - step_slack))) : 0;
+  }
+  void rk4_done_outside(double t1, const double* x, long steps) override {
+    std::copy(x, x + n_, x_.begin());
+    t_ = t1;
+    steps_ += steps;
+    evals_ += 4 * steps;
+  }
 
  private:
   void step(double t, double h) {

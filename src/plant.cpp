@@ -9,6 +9,7 @@
 
 #include "adcs/error.hpp"
 #include "adcs/gyrostat_general.hpp"
+#include "adcs/plant_pair.hpp"
 
 namespace adcs {
 
@@ -129,6 +130,10 @@ double Plant::advance(double t, double t1, double* x) {
     m_.u.clamp_mask = clamp_pattern(tc, x);
     integ_->reset(tc, x);
   }
+  return settle(t1, x);
+}
+
+double Plant::settle(double t1, double* x) const {
   for (int j = 0; j < state_size; ++j)
     if (!std::isfinite(x[j])) {
       std::ostringstream os;
@@ -146,6 +151,33 @@ double Plant::advance(double t, double t1, double* x) {
     }
   }
   return overshoot;
+}
+
+bool Plant::advance_pair(Plant& a, double* xa, Plant& b, double* xb, double t, double t1, double& over_a,
+                         double& over_b) {
+  for (const Plant* p : {&a, &b})
+    if (p->m_.general || p->m_.u.dist || p->m_.u.clamp_mask) return false;
+  const long m = a.integ_->rk4_steps(t1 - t);
+  if (m == 0 || b.integ_->rk4_steps(t1 - t) != m) return false;
+  // advance(): the integrator reset at t, and with no wheel able to reach its limit (the guard's first pass),
+  // RK4 to t1 in one go
+  if (a.limit_reachable(t, t1, xa) || b.limit_reachable(t, t1, xb)) return false;
+  double ya[state_size], yb[state_size];
+  std::copy(xa, xa + state_size, ya);
+  std::copy(xb, xb + state_size, yb);
+  const PlantLanes lanes{{&a.m_.body, &b.m_.body}, {&a.m_.u, &b.m_.u}};
+  rk4_lanes(lanes, t, (t1 - t) / static_cast<double>(m), m, ya, yb);
+  for (int j = 0; j < state_size; ++j)
+    if (!std::isfinite(ya[j]) || !std::isfinite(yb[j])) return false;  // each advance() reports its own
+  a.integ_->reset(t, xa);
+  a.integ_->rk4_done_outside(t1, ya, m);
+  b.integ_->reset(t, xb);
+  b.integ_->rk4_done_outside(t1, yb, m);
+  std::copy(ya, ya + state_size, xa);
+  std::copy(yb, yb + state_size, xb);
+  over_a = a.settle(t1, xa);
+  over_b = b.settle(t1, xb);
+  return true;
 }
 
 }  // namespace adcs

@@ -31,21 +31,6 @@
 namespace adcs {
 namespace {
 
-/// Flush subnormal numbers to zero in this thread while a run lasts. The unloading makes the wheel speeds decay
-/// exponentially for ever (1e-27 RPM after a day); after a few days they would reach the subnormal range, where
-/// x86 arithmetic is ~100x slower (a 30-day run took 110 s instead of 27 s). A value below 2.2e-308 is zero for
-/// any physical purpose here. The previous mode is restored when the run ends.
-class FlushSubnormals {
- public:
-#if defined(__SSE2__)
-  FlushSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040); }  // FTZ (bit 15) and DAZ (bit 6)
-  ~FlushSubnormals() { _mm_setcsr(saved_); }
-
- private:
-  unsigned saved_;
-#endif
-};
-
 std::string at(double t) {
   std::ostringstream os;
   os.precision(10);
@@ -207,97 +192,182 @@ EnvironmentSettings environment_settings(const Scenario& sc) {
   return e;
 }
 
-Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt,
-                       AttitudeController* fsw) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  const FlushSubnormals ftz;
-  check_scenario(sc, igrf);
-  sc.disturbances.validate();
-  const Environment environment(environment_settings(sc), igrf);
-  SunPointingController default_fsw(sc.controller, sc.wheels, sc.mtq);
-  std::unique_ptr<ModedFlightSoftware> moded;
-  if (sc.modes.enabled && !fsw) moded = std::make_unique<ModedFlightSoftware>(resolved_modes(sc, environment), sc.controller, sc.wheels, sc.mtq);
-  AttitudeController& ctrl = fsw ? *fsw : moded ? static_cast<AttitudeController&>(*moded) : default_fsw;
-  Plant plant(sc.J_b, sc.wheels, sc.integrator, &sc.wheel_imperfections);
-  RandomStream wheel_noise(sc.seed, "wheel_torque_noise");
-  std::unique_ptr<SensorSuite> sensors;  // null: the ideal sensors of the assignment
-  if (sc.sensors.model == SensorModel::realistic) sensors = std::make_unique<SensorSuite>(sc.sensors, sc.seed, sc.control_dt);
-  Vec3 m_held = Vec3::Zero();            // the coils' dipole held over the last period
-  double x[state_size];
-  initial_state(sc, x);
+// Flush subnormal numbers to zero in this thread while a run lasts. The unloading makes the wheel speeds decay
+// exponentially for ever (1e-27 RPM after a day); after a few days they would reach the subnormal range, where
+// x86 arithmetic is ~100x slower (a 30-day run took 110 s instead of 27 s). A value below 2.2e-308 is zero for
+// any physical purpose here. The previous mode is restored when the run ends.
+#if defined(__SSE2__)
+FlushSubnormals::FlushSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040); }  // FTZ (bit 15), DAZ (bit 6)
+FlushSubnormals::~FlushSubnormals() { _mm_setcsr(saved_); }
+#else
+FlushSubnormals::FlushSubnormals() = default;
+FlushSubnormals::~FlushSubnormals() = default;
+#endif
 
-  const long n_steps = std::lround(sc.duration / sc.control_dt);
-  const long out_every = std::lround(sc.output_dt / sc.control_dt);
-  const long progress_every = std::max(1L, n_steps / 200);
-  const double rate = 1.0 / sc.control_dt;  // t = k / rate: 2477.6 rather than 24776 * 0.1 = 2477.6000000000004
-  const long env_every = sc.env_interval > 0 ? std::lround(sc.env_interval / sc.control_dt) : 1;
-  const bool wheel_model = sc.wheel_imperfections.any(), coil_model = sc.coil_imperfections.any();
-  const bool disturbed = sc.disturbances.any();
-  // what the loop reads of every sample: the orbit and the density for the disturbances; D_e_i in output rows only
-  EnvironmentStream::Reads reads;
-  reads.orbit = reads.density = disturbed;
-  reads.frame = false;
-  const bool light = sink.content() == SampleSink::Content::light;
-  reads.full_every = light ? 0 : out_every;
-  EnvironmentStream env_stream(environment, sc.control_dt, n_steps, opt.environment_ahead, env_every, reads);
-  RunMetrics metrics(sc.control_dt, sc.wheels.Omega_max, env_stream.at(0).s_i);
-
-  for (long k = 0;; ++k) {
-    const double t = static_cast<double>(k) / rate;
-    if (opt.stop && *opt.stop) throw Interrupted("interrupted at " + at(t));
-    // 1. environment (copies: the next sample's may move the stream to its next block)
-    const EnvironmentSample env = env_stream.at(k);
-    const EnvironmentSample env_next = k < n_steps ? env_stream.at(k + 1) : env;
-    const Vec3& b_i_next = env_next.b_i;
-    // 2. sensors, from the true state (the quaternion renormalised)
-    Vec4 q;
-    const Mat3 D_b_i = renormalise(x, t, metrics, q);
-    const Vec3 w(x[4], x[5], x[6]), Omega(x[7], x[8], x[9]);
-    const Vec3 s_b = (D_b_i * env.s_i).normalized();  // truth (the sensors may see less)
-    const SensorReadings y =
-        sensors ? sensors->read({t, s_b, env.sun_fraction, w, D_b_i * env.b_i, Omega, m_held})
-                : ideal_sensors(D_b_i, env.s_i, env.b_i, w, Omega, env.sun_fraction, t);
-    // 3. flight software, held to the next sample; 4. the actuators' own limits, whatever it asked for
-    const Commands cmd = ctrl.step(y);
-    const ActuatorCommands act = apply_actuator_limits(
-        sc.wheels, sc.mtq, actuator_inputs(sc, wheel_model, coil_model, cmd, wheel_noise), Omega, sc.control_dt);
-    HeldInputs u;
-    u.tau_rw_b = act.tau_rw_b;
-    u.m_mtq_b = act.m_mtq_b;
-    u.b_i = env.b_i;
-    u.b_i_rate = (b_i_next - env.b_i) * rate;  // the field follows the orbit inside the period
-    DisturbanceTorques dist;
-    if (disturbed) {
-      u.dist = &sc.disturbances;
-      u.J_b = &sc.J_b;
-      u.dist_env = disturbance_environment(env, env_next, rate);
-      dist = disturbance_torques(sc.disturbances, sc.J_b, quat_from_wxyz(q), D_b_i * env.b_i, u.dist_env, 0);
-      u.tau_ext_bound = dist.sum().norm();
-    }
-    plant.hold(t, x, u, b_i_next);
-    m_held = act.m_mtq_b;
-    // 6. record: metrics at every sample, an output row every output_dt
-    const Vec3 tau_applied = plant.applied_wheel_torque(t, x);
-    const MetricsSample ms{t, pointing_error(s_b), Omega, tau_applied, act.m_mtq_b, env.sun_fraction, ctrl.mode(),
-                           dist.gg, dist.rmd, dist.aero, dist.srp};
-    metrics.add(ms);
-    if (k % out_every == 0 || k == n_steps)
-      sink.on_sample(make_sample(t, env, q, D_b_i, x, s_b, D_b_i * env.b_i, tau_applied, act, ms, y, sc, light));
-    if (opt.progress && k % progress_every == 0)
-      opt.progress(n_steps ? static_cast<double>(k) / n_steps : 1.0, t, opt.progress_user);
-    if (k == n_steps) break;
-    // 5. plant: integrate to the next sample, stopping exactly where a wheel reaches its speed limit
-    metrics.period_start(Omega);
-    metrics.speed_overshoot(plant.advance(t, static_cast<double>(k + 1) / rate, x));
+/// The run's state between its control samples: run_simulation's locals, in their order.
+struct RunLoop::State {
+  State(const Scenario& sc_, const IgrfModel& igrf, SampleSink& sink_, const RunOptions& opt_,
+        AttitudeController* fsw)
+      : sc(sc_),
+        sink(sink_),
+        opt(opt_),
+        checked((check_scenario(sc, igrf), sc.disturbances.validate(), true)),
+        environment(environment_settings(sc), igrf),
+        default_fsw(sc.controller, sc.wheels, sc.mtq),
+        moded(sc.modes.enabled && !fsw ? std::make_unique<ModedFlightSoftware>(resolved_modes(sc, environment),
+                                                                                 sc.controller, sc.wheels, sc.mtq)
+                                       : nullptr),
+        ctrl(fsw ? fsw : moded ? static_cast<AttitudeController*>(moded.get()) : &default_fsw),
+        plant(sc.J_b, sc.wheels, sc.integrator, &sc.wheel_imperfections),
+        wheel_noise(sc.seed, "wheel_torque_noise"),
+        // null: the ideal sensors of the assignment
+        sensors(sc.sensors.model == SensorModel::realistic
+                    ? std::make_unique<SensorSuite>(sc.sensors, sc.seed, sc.control_dt)
+                    : nullptr),
+        n_steps(std::lround(sc.duration / sc.control_dt)),
+        out_every(std::lround(sc.output_dt / sc.control_dt)),
+        progress_every(std::max(1L, n_steps / 200)),
+        rate(1.0 / sc.control_dt),  // t = k / rate: 2477.6 rather than 24776 * 0.1 = 2477.6000000000004
+        env_every(sc.env_interval > 0 ? std::lround(sc.env_interval / sc.control_dt) : 1),
+        wheel_model(sc.wheel_imperfections.any()),
+        coil_model(sc.coil_imperfections.any()),
+        disturbed(sc.disturbances.any()),
+        light(sink.content() == SampleSink::Content::light),
+        env_stream(environment, sc.control_dt, n_steps, opt.environment_ahead, env_every, reads_of(disturbed, light, out_every)),
+        metrics(sc.control_dt, sc.wheels.Omega_max, env_stream.at(0).s_i) {
+    initial_state(sc, x);
   }
+  /// What the loop reads of every sample: the orbit and the density for the disturbances; D_e_i in output rows.
+  static EnvironmentStream::Reads reads_of(bool disturbed, bool light, long out_every) {
+    EnvironmentStream::Reads r;
+    r.orbit = r.density = disturbed;
+    r.frame = false;
+    r.full_every = light ? 0 : out_every;
+    return r;
+  }
+  double t() const { return static_cast<double>(k) / rate; }
 
-  Summary sum = metrics.finish(n_steps, sc.wheels.J_rw);
-  const IntegratorStats st = plant.stats();
+  const std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
+  const Scenario& sc;
+  SampleSink& sink;
+  const RunOptions opt;
+  const bool checked;
+  const Environment environment;
+  SunPointingController default_fsw;
+  std::unique_ptr<ModedFlightSoftware> moded;
+  AttitudeController* ctrl;
+  Plant plant;
+  RandomStream wheel_noise;
+  std::unique_ptr<SensorSuite> sensors;
+  Vec3 m_held = Vec3::Zero();  // the coils' dipole held over the last period
+  double x[state_size];
+  const long n_steps, out_every, progress_every;
+  const double rate;
+  const long env_every;
+  const bool wheel_model, coil_model, disturbed, light;
+  EnvironmentStream env_stream;
+  RunMetrics metrics;
+  long k = 0;  // the control sample sample() does next, advance() starts from
+};
+
+RunLoop::RunLoop(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt,
+                 AttitudeController* fsw)
+    : s_(std::make_unique<State>(sc, igrf, sink, opt, fsw)) {}
+
+RunLoop::~RunLoop() = default;
+
+bool RunLoop::sample() {
+  State& r = *s_;
+  const Scenario& sc = r.sc;
+  const long k = r.k, n_steps = r.n_steps;
+  const double rate = r.rate;
+  const double t = r.t();
+  double* x = r.x;
+  if (r.opt.stop && *r.opt.stop) throw Interrupted("interrupted at " + at(t));
+  // 1. environment (copies: the next sample's may move the stream to its next block)
+  const EnvironmentSample env = r.env_stream.at(k);
+  const EnvironmentSample env_next = k < n_steps ? r.env_stream.at(k + 1) : env;
+  const Vec3& b_i_next = env_next.b_i;
+  // 2. sensors, from the true state (the quaternion renormalised)
+  Vec4 q;
+  const Mat3 D_b_i = renormalise(x, t, r.metrics, q);
+  const Vec3 w(x[4], x[5], x[6]), Omega(x[7], x[8], x[9]);
+  const Vec3 s_b = (D_b_i * env.s_i).normalized();  // truth (the sensors may see less)
+  const SensorReadings y =
+      r.sensors ? r.sensors->read({t, s_b, env.sun_fraction, w, D_b_i * env.b_i, Omega, r.m_held})
+                : ideal_sensors(D_b_i, env.s_i, env.b_i, w, Omega, env.sun_fraction, t);
+  // 3. flight software, held to the next sample; 4. the actuators' own limits, whatever it asked for
+  const Commands cmd = r.ctrl->step(y);
+  const ActuatorCommands act = apply_actuator_limits(
+      sc.wheels, sc.mtq, actuator_inputs(sc, r.wheel_model, r.coil_model, cmd, r.wheel_noise), Omega, sc.control_dt);
+  HeldInputs u;
+  u.tau_rw_b = act.tau_rw_b;
+  u.m_mtq_b = act.m_mtq_b;
+  u.b_i = env.b_i;
+  u.b_i_rate = (b_i_next - env.b_i) * rate;  // the field follows the orbit inside the period
+  DisturbanceTorques dist;
+  if (r.disturbed) {
+    u.dist = &sc.disturbances;
+    u.J_b = &sc.J_b;
+    u.dist_env = disturbance_environment(env, env_next, rate);
+    dist = disturbance_torques(sc.disturbances, sc.J_b, quat_from_wxyz(q), D_b_i * env.b_i, u.dist_env, 0);
+    u.tau_ext_bound = dist.sum().norm();
+  }
+  r.plant.hold(t, x, u, b_i_next);
+  r.m_held = act.m_mtq_b;
+  // 6. record: metrics at every sample, an output row every output_dt
+  const Vec3 tau_applied = r.plant.applied_wheel_torque(t, x);
+  const MetricsSample ms{t, pointing_error(s_b), Omega, tau_applied, act.m_mtq_b, env.sun_fraction, r.ctrl->mode(),
+                         dist.gg, dist.rmd, dist.aero, dist.srp};
+  r.metrics.add(ms);
+  if (k % r.out_every == 0 || k == n_steps)
+    r.sink.on_sample(make_sample(t, env, q, D_b_i, x, s_b, D_b_i * env.b_i, tau_applied, act, ms, y, sc, r.light));
+  if (r.opt.progress && k % r.progress_every == 0)
+    r.opt.progress(n_steps ? static_cast<double>(k) / n_steps : 1.0, t, r.opt.progress_user);
+  return k != n_steps;
+}
+
+void RunLoop::advance() {
+  State& r = *s_;
+  // 5. plant: integrate to the next sample, stopping exactly where a wheel reaches its speed limit
+  r.metrics.period_start(Vec3(r.x[7], r.x[8], r.x[9]));
+  r.metrics.speed_overshoot(r.plant.advance(r.t(), static_cast<double>(r.k + 1) / r.rate, r.x));
+  ++r.k;
+}
+
+bool RunLoop::advance_pair(RunLoop& a, RunLoop& b) {
+  State &p = *a.s_, &q = *b.s_;
+  const double t = p.t(), t1 = static_cast<double>(p.k + 1) / p.rate;
+  if (q.t() != t || static_cast<double>(q.k + 1) / q.rate != t1) return false;
+  const Vec3 Om_p(p.x[7], p.x[8], p.x[9]), Om_q(q.x[7], q.x[8], q.x[9]);
+  double over_p = 0, over_q = 0;
+  if (!Plant::advance_pair(p.plant, p.x, q.plant, q.x, t, t1, over_p, over_q)) return false;
+  p.metrics.period_start(Om_p);
+  p.metrics.speed_overshoot(over_p);
+  q.metrics.period_start(Om_q);
+  q.metrics.speed_overshoot(over_q);
+  ++p.k;
+  ++q.k;
+  return true;
+}
+
+Summary RunLoop::finish() {
+  State& r = *s_;
+  Summary sum = r.metrics.finish(r.n_steps, r.sc.wheels.J_rw);
+  const IntegratorStats st = r.plant.stats();
   sum.steps = st.steps;
   sum.rhs_evals = st.rhs_evals;
   sum.restarts = st.restarts;
-  sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.wall0).count();
   return sum;
+}
+
+Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt,
+                       AttitudeController* fsw) {
+  const FlushSubnormals ftz;
+  RunLoop run(sc, igrf, sink, opt, fsw);
+  while (run.sample()) run.advance();
+  return run.finish();
 }
 
 }  // namespace adcs

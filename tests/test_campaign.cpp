@@ -312,6 +312,49 @@ TEST_CASE("a case's values are a function of (campaign, index) only", "[campaign
   CHECK(s1.values() == s2.values());
 }
 
+TEST_CASE("two cases run as a pair give each the journal line it gets alone", "[campaign][pair]") {
+  const std::string d = make_temp_dir();
+  IgrfCache igrf;
+  RunOptions opt;
+  opt.environment_ahead = false;  // as sunsim campaign runs its cases
+  const auto alone_and_paired = [&](const Campaign& c, long i, long j) {
+    const std::array<CaseResult, 2> p = run_case_pair(c, i, j, igrf, opt);
+    const CaseResult a = run_case(c, i, igrf, opt), b = run_case(c, j, igrf, opt);
+    CHECK(journal_line(p[0]) == journal_line(a));
+    CHECK(journal_line(p[1]) == journal_line(b));
+    return p;
+  };
+  SECTION("both in lockstep to the end, through an acquisition at 4000 RPM") {
+    const Campaign c = load_campaign(small_campaign(d, 4, 900), data_dir);
+    const auto p = alone_and_paired(c, 0, 3);
+    CHECK(p[0].status == "ok");
+    CHECK(p[1].status == "ok");
+    CHECK(p[0].metrics.size() > 10);
+  }
+  SECTION("a pair whose plants cannot step together steps each alone, in lockstep") {
+    json cj = json::parse(slurp(small_campaign(d, 4, 300, "mixed")));
+    cj.erase("cases");
+    cj["sweep"] = {{"integrator.method", {"rk4", "cvode"}}, {"integrator.rk4_step_s", {0.1, 0.05}}};
+    std::ofstream(d + "/mixed.json") << cj.dump();
+    const Campaign c = load_campaign(d + "/mixed.json", data_dir);
+    alone_and_paired(c, 0, 1);  // RK4 steps of 0.1 s and of 0.05 s
+    alone_and_paired(c, 0, 2);  // RK4 and CVODE
+  }
+  SECTION("one fails before its first step") {
+    json cj = json::parse(slurp(small_campaign(d, 8, 120, "fails")));
+    cj["dispersions"] = {{"controller.kp_Nm_rad", "uniform(-1, 1)"}};  // kp <= 0 is refused by the run's gate
+    std::ofstream(d + "/fails.json") << cj.dump();
+    const Campaign c = load_campaign(d + "/fails.json", data_dir);
+    std::vector<long> ok, bad;
+    for (long i = 0; i < c.cases; ++i) (run_case(c, i, igrf, opt).status == "ok" ? ok : bad).push_back(i);
+    REQUIRE(!ok.empty());
+    REQUIRE(!bad.empty());
+    const auto p = alone_and_paired(c, bad[0], ok[0]);
+    CHECK(p[0].status == "config_error");
+    alone_and_paired(c, ok[0], bad[0]);
+  }
+}
+
 TEST_CASE("campaign CLI: case K alone gives its row, and --jobs does not matter", "[campaign][cli]") {
   const std::string d = make_temp_dir(), cfg = small_campaign(d);
   const CommandResult r1 = run_sunsim("campaign -q --config " + cfg + " --jobs 1 -o " + d + "/j1");

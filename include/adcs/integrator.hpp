@@ -43,6 +43,11 @@ class Integrator {
   /// Integrates to t1 and writes x(t1). Throws NumericalError (with t and the solver's reason) on failure.
   virtual void advance(double t1, double* x) = 0;
   virtual IntegratorStats stats() const = 0;
+  /// The fixed-step RK4 (method rk4) only, for Plant::advance_pair: the equal steps advance() takes over a span
+  /// (0 for another method or span <= 0), and recording that its state reached x at t1 by `steps` such steps
+  /// done outside it (the same bits; its counts as if advance(t1) had done them).
+  virtual long rk4_steps(double span) const { (void)span; return 0; }
+  virtual void rk4_done_outside(double t1, const double* x, long steps) { (void)t1; (void)x; (void)steps; }
 };
 
 std::unique_ptr<Integrator> make_integrator(const IntegratorSettings& s, int n, RhsFunction f, void* user);

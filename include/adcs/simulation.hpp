@@ -11,6 +11,7 @@
 #pragma once
 #include <csignal>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -132,5 +133,45 @@ EnvironmentSettings environment_settings(const Scenario& sc);
 /// Throws NumericalError (with t and the reason) on integrator failure, NaN or quaternion-norm drift.
 Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt = {},
                        AttitudeController* fsw = nullptr);
+
+/// Flushes subnormal numbers to zero in this thread while it lives (and restores the previous mode): a run's
+/// arithmetic is defined with it on. run_simulation holds one; a caller of RunLoop holds one around its runs.
+class FlushSubnormals {
+ public:
+  FlushSubnormals();
+  ~FlushSubnormals();
+  FlushSubnormals(const FlushSubnormals&) = delete;
+  FlushSubnormals& operator=(const FlushSubnormals&) = delete;
+
+ private:
+  unsigned saved_ = 0;
+};
+
+/// run_simulation's loop a control step at a time, so that a campaign's worker can advance two runs in lockstep
+/// (advance_pair): `RunLoop r(...); while (r.sample()) r.advance(); return r.finish();` is run_simulation, bit
+/// for bit. The caller holds a FlushSubnormals over the loop's life (construction included).
+class RunLoop {
+ public:
+  RunLoop(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt = {},
+          AttitudeController* fsw = nullptr);
+  ~RunLoop();
+  RunLoop(const RunLoop&) = delete;
+  RunLoop& operator=(const RunLoop&) = delete;
+  /// Control sample k (from 0): environment, sensors, flight software, the actuators' limits, the plant's held
+  /// inputs, metrics and the output row. false at the last sample (t = duration): then finish().
+  bool sample();
+  /// The plant from sample k to k + 1 (after sample() returned true).
+  void advance();
+  /// advance() of both runs, after sample() of each returned true, where both plants are in their common
+  /// period at the same instants (Plant::advance_pair): their RK4 steps run together, one run per SIMD lane,
+  /// with each run's bits, and the result is true. Otherwise nothing is done and the result is false: then
+  /// advance() each (so that a failure belongs to its run).
+  static bool advance_pair(RunLoop& a, RunLoop& b);
+  Summary finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
 
 }  // namespace adcs

@@ -1,6 +1,7 @@
 // campaign/cases.cpp — a campaign's cases: their values (pure functions of the campaign and the index), their
 // run configs, one case's run, and the worker threads that run many (campaign.hpp, campaign_run.hpp).
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <deque>
@@ -84,43 +85,115 @@ class CaseSink : public SampleSink {
 
 }  // namespace
 
+namespace {
+
+/// A case in progress, a control step at a time (RunLoop): what run_case does, so that a worker can run two in
+/// lockstep (run_case_pair). Every error but Interrupted ends it with its status.
+class CaseRun {
+ public:
+  CaseRun(const Campaign& c, long i, IgrfCache& igrf, const RunOptions& opt, const std::string& case_csv_dir) {
+    r_.index = i;
+    guard([&] {
+      const CaseSpec spec = case_spec(c, i);
+      rc_ = std::make_unique<RunConfig>(case_config(c, spec));
+      const Scenario& sc = rc_->scenario;
+      const IgrfModel& model = igrf.get(rc_->igrf_coeffs);
+      env_ = std::make_unique<EnvelopeSink>(sc.duration, c.outputs.envelope_bins);
+      long every = 1;
+      if (!case_csv_dir.empty()) {
+        csv_ = std::make_unique<CsvWriter>(case_csv_dir + "/" + sc.name + ".csv", sc, sun_direction(sc));
+        if (c.outputs.case_csv_interval_s > 0) every = std::lround(c.outputs.case_csv_interval_s / sc.output_dt);
+      }
+      sink_ = std::make_unique<CaseSink>(*env_, csv_.get(), every);
+      loop_ = std::make_unique<RunLoop>(sc, model, *sink_, opt);
+    });
+  }
+  bool running() const { return static_cast<bool>(loop_); }
+  /// RunLoop::sample(); false when the case has ended (its last sample, or an error)
+  bool sample() {
+    bool more = false;
+    guard([&] { more = loop_->sample(); });
+    if (!more && loop_) end();
+    return more;
+  }
+  void advance() {
+    guard([&] { loop_->advance(); });
+  }
+  static bool advance_pair(CaseRun& a, CaseRun& b) { return RunLoop::advance_pair(*a.loop_, *b.loop_); }
+  CaseResult result() && { return std::move(r_); }
+
+ private:
+  template <class F>
+  void guard(F&& f) {
+    try {
+      f();
+      return;
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const ConfigError& e) {
+      fail("config_error", e.what());
+    } catch (const DataError& e) {
+      fail("data_error", e.what());
+    } catch (const NumericalError& e) {
+      fail("numerical_error", e.what());
+    } catch (const std::exception& e) {
+      fail("error", e.what());
+    }
+  }
+  void fail(const char* status, const char* message) {
+    r_.status = status;
+    r_.message = message;
+    loop_.reset();
+    csv_.reset();  // removes its temporary file
+  }
+  void end() {
+    guard([&] {
+      const Summary sum = loop_->finish();
+      if (csv_) csv_->commit();
+      r_.metrics = summary_metrics(sum, rc_->scenario);
+      r_.envelope = env_->values();
+      loop_.reset();
+    });
+  }
+
+  CaseResult r_;
+  std::unique_ptr<RunConfig> rc_;
+  std::unique_ptr<EnvelopeSink> env_;
+  std::unique_ptr<CsvWriter> csv_;
+  std::unique_ptr<CaseSink> sink_;
+  std::unique_ptr<RunLoop> loop_;
+};
+
+}  // namespace
+
 CaseResult run_case(const Campaign& c, long i, IgrfCache& igrf, const RunOptions& opt,
                     const std::string& case_csv_dir) {
-  CaseResult r;
-  r.index = i;
-  try {
-    const CaseSpec spec = case_spec(c, i);
-    const RunConfig rc = case_config(c, spec);
-    const Scenario& sc = rc.scenario;
-    const IgrfModel& model = igrf.get(rc.igrf_coeffs);
-    EnvelopeSink env(sc.duration, c.outputs.envelope_bins);
-    std::unique_ptr<CsvWriter> csv;
-    long every = 1;
-    if (!case_csv_dir.empty()) {
-      csv = std::make_unique<CsvWriter>(case_csv_dir + "/" + sc.name + ".csv", sc, sun_direction(sc));
-      if (c.outputs.case_csv_interval_s > 0) every = std::lround(c.outputs.case_csv_interval_s / sc.output_dt);
+  const FlushSubnormals ftz;
+  CaseRun run(c, i, igrf, opt, case_csv_dir);
+  while (run.running() && run.sample()) run.advance();
+  return std::move(run).result();
+}
+
+std::array<CaseResult, 2> run_case_pair(const Campaign& c, long i, long j, IgrfCache& igrf, const RunOptions& opt,
+                                        const std::string& case_csv_dir) {
+  const FlushSubnormals ftz;
+  CaseRun a(c, i, igrf, opt, case_csv_dir), b(c, j, igrf, opt, case_csv_dir);
+  // in lockstep while both run; then the one left alone
+  while (a.running() && b.running()) {
+    const bool more_a = a.sample(), more_b = b.sample();
+    if (!more_a || !more_b) {
+      if (more_a) a.advance();
+      if (more_b) b.advance();
+      break;
     }
-    CaseSink sink(env, csv.get(), every);
-    const Summary sum = run_simulation(sc, model, sink, opt);
-    if (csv) csv->commit();
-    r.metrics = summary_metrics(sum, sc);
-    r.envelope = env.values();
-  } catch (const Interrupted&) {
-    throw;
-  } catch (const ConfigError& e) {
-    r.status = "config_error";
-    r.message = e.what();
-  } catch (const DataError& e) {
-    r.status = "data_error";
-    r.message = e.what();
-  } catch (const NumericalError& e) {
-    r.status = "numerical_error";
-    r.message = e.what();
-  } catch (const std::exception& e) {
-    r.status = "error";
-    r.message = e.what();
+    if (!CaseRun::advance_pair(a, b)) {
+      a.advance();
+      b.advance();
+    }
   }
-  return r;
+  for (CaseRun* r : {&a, &b})
+    while (r->running() && r->sample()) r->advance();
+  return {std::move(a).result(), std::move(b).result()};
 }
 
 void run_cases(const Campaign& c, const std::vector<long>& indices, int jobs, IgrfCache& igrf,
@@ -130,6 +203,7 @@ void run_cases(const Campaign& c, const std::vector<long>& indices, int jobs, Ig
   std::deque<CaseResult> ready;
   std::atomic<std::size_t> next{0};
   int running = std::max(1, std::min<int>(jobs, static_cast<int>(indices.size())));
+  const int n_threads = running;
   bool interrupted = false;
   std::exception_ptr failure;
   RunOptions inner;  // no per-run progress
@@ -139,12 +213,21 @@ void run_cases(const Campaign& c, const std::vector<long>& indices, int jobs, Ig
     try {
       for (;;) {
         if (opt.stop && *opt.stop) throw Interrupted("stopped");
-        const std::size_t k = next.fetch_add(1);
-        if (k >= indices.size()) break;
-        CaseResult r = run_case(c, indices[k], igrf, inner, case_csv_dir);
-        std::lock_guard<std::mutex> lock(m);
-        ready.push_back(std::move(r));
-        cv.notify_one();
+        const std::size_t n = indices.size(), k = next.fetch_add(1);
+        if (k >= n) break;
+        // two cases at once (run_case_pair) while the other workers have cases left to take
+        const std::size_t j = n - k - 1 >= static_cast<std::size_t>(n_threads) ? next.fetch_add(1) : n;
+        if (j < n) {
+          std::array<CaseResult, 2> rs = run_case_pair(c, indices[k], indices[j], igrf, inner, case_csv_dir);
+          std::lock_guard<std::mutex> lock(m);
+          for (CaseResult& r : rs) ready.push_back(std::move(r));
+          cv.notify_one();
+        } else {
+          CaseResult r = run_case(c, indices[k], igrf, inner, case_csv_dir);
+          std::lock_guard<std::mutex> lock(m);
+          ready.push_back(std::move(r));
+          cv.notify_one();
+        }
       }
     } catch (const Interrupted&) {
       std::lock_guard<std::mutex> lock(m);
@@ -158,7 +241,6 @@ void run_cases(const Campaign& c, const std::vector<long>& indices, int jobs, Ig
     cv.notify_one();
   };
   std::vector<std::thread> threads;
-  const int n_threads = running;
   for (int t = 0; t < n_threads; ++t) threads.emplace_back(worker);
   std::exception_ptr callback_failure;
   for (;;) {

@@ -50,7 +50,7 @@ endif()
 # --- library -----------------------------------------------------------------
 option(SUNSIM_PCH "Precompile the heavy third-party headers (faster builds; no effect on the code)" ON)
 file(GLOB ADCS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/config/*.cpp
-  ${PROJECT_SOURCE_DIR}/src/modes/*.cpp ${PROJECT_SOURCE_DIR}/src/campaign/*.cpp)
+  ${PROJECT_SOURCE_DIR}/src/modes/*.cpp ${PROJECT_SOURCE_DIR}/src/campaign/*.cpp ${PROJECT_SOURCE_DIR}/src/lanes/*.cpp)
 # A Python build may link a normal build's library instead of compiling it again (./test.sh does: the cold suite
 # compiled the library once more for the package): SUNSIM_PREBUILT_ADCS, the libadcs.a of a build of these
 # sources (position-independent, below).
@@ -82,10 +82,18 @@ else()
   # said explicitly for this file, whatever the compiler's default (GCC's in GNU mode, Clang's: contraction on).
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-    # and the plant's period in SIMD lanes (plant_pair.cpp) is bit-identical to the scalar right-hand side and
-    # RK4 (dynamics.cpp, integrator.cpp) only if neither fuses one (with an FMA target, -march=native)
-    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/plant_pair.cpp ${PROJECT_SOURCE_DIR}/src/dynamics.cpp
+    # and the plant's period in SIMD lanes (plant_lanes.cpp, lanes/avx.cpp) is bit-identical to the scalar
+    # right-hand side and RK4 (dynamics.cpp, integrator.cpp) only if none fuses one (with an FMA target,
+    # -march=native)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/plant_lanes.cpp ${PROJECT_SOURCE_DIR}/src/dynamics.cpp
                                 ${PROJECT_SOURCE_DIR}/src/integrator.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+  endif()
+  # lanes/avx.cpp alone is compiled for AVX (4 lanes in a 256-bit register; no FMA: the scalar code's roundings),
+  # and called only where the CPU has it (plant_lanes.cpp asks); it includes no Eigen or other inline code (and
+  # not the precompiled headers), so no AVX copy of a shared inline function can reach other callers.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/lanes/avx.cpp PROPERTIES
+                                COMPILE_OPTIONS "-mavx;-mno-fma;-ffp-contract=off" SKIP_PRECOMPILE_HEADERS ON)
   endif()
   # Precompiled headers (build time only: the same headers, parsed once per target instead of once per file;
   # about 12 % off a cold Release build, where code generation rather than parsing takes most of the time).

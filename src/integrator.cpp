@@ -294,6 +294,7 @@ class Rk4Integrator final : public Integrator {
   void rk4_done_outside(double t1, const double* x, long steps) override {
     std::copy(x, x + n_, x_.begin());
     t_ = t1;
+    ++restarts_;
     steps_ += steps;
     evals_ += 4 * steps;
   }

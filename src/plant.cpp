@@ -9,7 +9,7 @@
 
 #include "adcs/error.hpp"
 #include "adcs/gyrostat_general.hpp"
-#include "adcs/plant_pair.hpp"
+#include "adcs/plant_lanes.hpp"
 
 namespace adcs {
 
@@ -153,31 +153,57 @@ double Plant::settle(double t1, double* x) const {
   return overshoot;
 }
 
-bool Plant::advance_pair(Plant& a, double* xa, Plant& b, double* xb, double t, double t1, double& over_a,
-                         double& over_b) {
-  for (const Plant* p : {&a, &b})
-    if (p->m_.general || p->m_.u.dist || p->m_.u.clamp_mask) return false;
-  const long m = a.integ_->rk4_steps(t1 - t);
-  if (m == 0 || b.integ_->rk4_steps(t1 - t) != m) return false;
+int Plant::advance_lanes(Plant* const p[], double* const x[], int n, double t, double t1, double over[],
+                         bool advanced[]) {
   // advance(): the integrator reset at t, and with no wheel able to reach its limit (the guard's first pass),
-  // RK4 to t1 in one go
-  if (a.limit_reachable(t, t1, xa) || b.limit_reachable(t, t1, xb)) return false;
-  double ya[state_size], yb[state_size];
-  std::copy(xa, xa + state_size, ya);
-  std::copy(xb, xb + state_size, yb);
-  const PlantLanes lanes{{&a.m_.body, &b.m_.body}, {&a.m_.u, &b.m_.u}};
-  rk4_lanes(lanes, t, (t1 - t) / static_cast<double>(m), m, ya, yb);
-  for (int j = 0; j < state_size; ++j)
-    if (!std::isfinite(ya[j]) || !std::isfinite(yb[j])) return false;  // each advance() reports its own
-  a.integ_->reset(t, xa);
-  a.integ_->rk4_done_outside(t1, ya, m);
-  b.integ_->reset(t, xb);
-  b.integ_->rk4_done_outside(t1, yb, m);
-  std::copy(ya, ya + state_size, xa);
-  std::copy(yb, yb + state_size, xb);
-  over_a = a.settle(t1, xa);
-  over_b = b.settle(t1, xb);
-  return true;
+  // RK4 to t1 in one go; the plants that can take that path, with the number of steps most of them take
+  long steps[max_plant_lanes];
+  for (int i = 0; i < n; ++i) {
+    advanced[i] = false;
+    const Plant& a = *p[i];
+    steps[i] = a.m_.general || a.m_.u.dist || a.m_.u.clamp_mask ? 0 : a.integ_->rk4_steps(t1 - t);
+    if (steps[i] != 0 && a.limit_reachable(t, t1, x[i])) steps[i] = 0;
+  }
+  // (a campaign's plants take the same; else the most common number, the first of equals)
+  long m = 0;
+  for (int i = 0, best = 0; i < n; ++i) {
+    int count = 0;
+    for (int j = i; j < n; ++j) count += steps[j] == steps[i];
+    if (steps[i] != 0 && count > best) {
+      best = count;
+      m = steps[i];
+    }
+  }
+  int lane_of[max_plant_lanes];
+  PlantLanes lanes;
+  double y[max_plant_lanes][state_size];
+  const double* xs[max_plant_lanes];
+  double* ys[max_plant_lanes];
+  for (int i = 0; i < n; ++i) {
+    if (m == 0 || steps[i] != m) continue;
+    lane_of[lanes.n] = i;
+    lanes.body[lanes.n] = &p[i]->m_.body;
+    lanes.u[lanes.n] = &p[i]->m_.u;
+    xs[lanes.n] = x[i];
+    ys[lanes.n] = y[lanes.n];
+    ++lanes.n;
+  }
+  if (lanes.n < 2) return 0;  // one alone: its advance()
+  rk4_lanes(lanes, t, (t1 - t) / static_cast<double>(m), m, xs, ys);
+  int done = 0;
+  for (int l = 0; l < lanes.n; ++l) {
+    const int i = lane_of[l];
+    bool finite = true;
+    for (int j = 0; j < state_size; ++j) finite &= std::isfinite(y[l][j]);
+    if (!finite) continue;  // its advance() reports it
+    Plant& a = *p[i];
+    a.integ_->rk4_done_outside(t1, y[l], m);
+    for (int j = 0; j < state_size; ++j) x[i][j] = y[l][j];
+    over[i] = a.settle(t1, x[i]);
+    advanced[i] = true;
+    ++done;
+  }
+  return done;
 }
 
 }  // namespace adcs

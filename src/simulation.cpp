@@ -21,6 +21,7 @@
 #include "adcs/flight_software.hpp"
 #include "adcs/igrf.hpp"
 #include "adcs/plant.hpp"
+#include "adcs/plant_lanes.hpp"
 #include "adcs/random.hpp"
 #include "adcs/atmosphere.hpp"
 #include "adcs/sensor_suite.hpp"
@@ -335,20 +336,40 @@ void RunLoop::advance() {
   ++r.k;
 }
 
-bool RunLoop::advance_pair(RunLoop& a, RunLoop& b) {
-  State &p = *a.s_, &q = *b.s_;
-  const double t = p.t(), t1 = static_cast<double>(p.k + 1) / p.rate;
-  if (q.t() != t || static_cast<double>(q.k + 1) / q.rate != t1) return false;
-  const Vec3 Om_p(p.x[7], p.x[8], p.x[9]), Om_q(q.x[7], q.x[8], q.x[9]);
-  double over_p = 0, over_q = 0;
-  if (!Plant::advance_pair(p.plant, p.x, q.plant, q.x, t, t1, over_p, over_q)) return false;
-  p.metrics.period_start(Om_p);
-  p.metrics.speed_overshoot(over_p);
-  q.metrics.period_start(Om_q);
-  q.metrics.speed_overshoot(over_q);
-  ++p.k;
-  ++q.k;
-  return true;
+int RunLoop::advance_lanes(RunLoop* const r[], int n, bool advanced[]) {
+  n = std::min(n, max_plant_lanes);
+  for (int i = 0; i < n; ++i) advanced[i] = false;
+  if (n < 2) return 0;
+  // the runs at the first one's instants
+  const State& first = *r[0]->s_;
+  const double t = first.t(), t1 = static_cast<double>(first.k + 1) / first.rate;
+  Plant* plants[max_plant_lanes];
+  double* xs[max_plant_lanes];
+  Vec3 Omega[max_plant_lanes];
+  int run_of[max_plant_lanes], m = 0;
+  for (int i = 0; i < n; ++i) {
+    State& s = *r[i]->s_;
+    if (s.t() != t || static_cast<double>(s.k + 1) / s.rate != t1) continue;
+    run_of[m] = i;
+    plants[m] = &s.plant;
+    xs[m] = s.x;
+    Omega[m] = Vec3(s.x[7], s.x[8], s.x[9]);
+    ++m;
+  }
+  double over[max_plant_lanes];
+  bool done[max_plant_lanes];
+  if (m < 2 || Plant::advance_lanes(plants, xs, m, t, t1, over, done) == 0) return 0;
+  int count = 0;
+  for (int j = 0; j < m; ++j) {
+    if (!done[j]) continue;
+    State& s = *r[run_of[j]]->s_;
+    s.metrics.period_start(Omega[j]);
+    s.metrics.speed_overshoot(over[j]);
+    ++s.k;
+    advanced[run_of[j]] = true;
+    ++count;
+  }
+  return count;
 }
 
 Summary RunLoop::finish() {

@@ -312,26 +312,31 @@ TEST_CASE("a case's values are a function of (campaign, index) only", "[campaign
   CHECK(s1.values() == s2.values());
 }
 
-TEST_CASE("two cases run as a pair give each the journal line it gets alone", "[campaign][pair]") {
+TEST_CASE("cases run as a group give each the journal line it gets alone", "[campaign][lanes]") {
   const std::string d = make_temp_dir();
   IgrfCache igrf;
   RunOptions opt;
   opt.environment_ahead = false;  // as sunsim campaign runs its cases
-  const auto alone_and_paired = [&](const Campaign& c, long i, long j) {
-    const std::array<CaseResult, 2> p = run_case_pair(c, i, j, igrf, opt);
-    const CaseResult a = run_case(c, i, igrf, opt), b = run_case(c, j, igrf, opt);
-    CHECK(journal_line(p[0]) == journal_line(a));
-    CHECK(journal_line(p[1]) == journal_line(b));
-    return p;
+  const auto alone_and_grouped = [&](const Campaign& c, const std::vector<long>& group) {
+    const std::vector<CaseResult> g = run_case_group(c, group, igrf, opt);
+    REQUIRE(g.size() == group.size());
+    for (std::size_t j = 0; j < group.size(); ++j) {
+      const CaseResult a = run_case(c, group[j], igrf, opt);
+      CHECK(g[j].index == group[j]);
+      CHECK(journal_line(g[j]) == journal_line(a));
+    }
+    return g;
   };
-  SECTION("both in lockstep to the end, through an acquisition at 4000 RPM") {
-    const Campaign c = load_campaign(small_campaign(d, 4, 900), data_dir);
-    const auto p = alone_and_paired(c, 0, 3);
-    CHECK(p[0].status == "ok");
-    CHECK(p[1].status == "ok");
-    CHECK(p[0].metrics.size() > 10);
+  const auto alone_and_paired = [&](const Campaign& c, long i, long j) { return alone_and_grouped(c, {i, j}); };
+  SECTION("groups of 2 to 5 in lockstep to the end, through an acquisition at 4000 RPM") {
+    const Campaign c = load_campaign(small_campaign(d, 5, 900), data_dir);
+    for (const auto& g : std::vector<std::vector<long>>{{0, 3}, {4, 1, 2}, {0, 1, 2, 3}, {4, 3, 2, 1, 0}})
+      for (const CaseResult& r : alone_and_grouped(c, g)) {
+        CHECK(r.status == "ok");
+        CHECK(r.metrics.size() > 10);
+      }
   }
-  SECTION("a pair whose plants cannot step together steps each alone, in lockstep") {
+  SECTION("a group whose plants cannot all step together steps the others alone in lockstep") {
     json cj = json::parse(slurp(small_campaign(d, 4, 300, "mixed")));
     cj.erase("cases");
     cj["sweep"] = {{"integrator.method", {"rk4", "cvode"}}, {"integrator.rk4_step_s", {0.1, 0.05}}};
@@ -339,6 +344,7 @@ TEST_CASE("two cases run as a pair give each the journal line it gets alone", "[
     const Campaign c = load_campaign(d + "/mixed.json", data_dir);
     alone_and_paired(c, 0, 1);  // RK4 steps of 0.1 s and of 0.05 s
     alone_and_paired(c, 0, 2);  // RK4 and CVODE
+    alone_and_grouped(c, {0, 1, 2, 3});
   }
   SECTION("one fails before its first step") {
     json cj = json::parse(slurp(small_campaign(d, 8, 120, "fails")));
@@ -352,6 +358,7 @@ TEST_CASE("two cases run as a pair give each the journal line it gets alone", "[
     const auto p = alone_and_paired(c, bad[0], ok[0]);
     CHECK(p[0].status == "config_error");
     alone_and_paired(c, ok[0], bad[0]);
+    if (ok.size() >= 2) alone_and_grouped(c, {ok[0], bad[0], ok[1]});
   }
 }
 

@@ -2,13 +2,12 @@
 // and shardable, and its output files.
 //
 // A case runs single-threaded inside `sunsim campaign` (RunOptions::environment_ahead = false: no second thread
-// per run; `--jobs` workers run two cases at a time in lockstep, run_case_pair; measured faster, the README's "Campaigns") with no CSV: an EnvelopeSink keeps the per-bin maxima the envelope
+// per run; `--jobs` workers run up to four cases at a time in lockstep, run_case_group; measured faster, the README's "Campaigns") with no CSV: an EnvelopeSink keeps the per-bin maxima the envelope
 // needs. A case that fails (invalid dispersed config, numerical failure) is recorded with its status and message.
 // Journal (DIR/NAME.journal, or DIR/NAME.shard-K-of-N.journal): a header line with the campaign's fingerprint,
 //   then one line per finished case, appended and flushed as each case ends; an incomplete last line (a killed
 //   process) is dropped on reading. The outputs are a function of the set of lines, not of their order.
 #pragma once
-#include <array>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -45,16 +44,17 @@ class IgrfCache {
 CaseResult run_case(const Campaign& c, long i, IgrfCache& igrf, const RunOptions& opt,
                     const std::string& case_csv_dir = "");
 
-/// run_case of cases i and j, advanced together a control step at a time: where both plants are in their
-/// common period (RunLoop::advance_pair), their RK4 steps run in the two SIMD lanes of one register, which costs
-/// about what one run's steps cost alone. Each result is run_case's, bit for bit (tests/test_plant_pair.cpp).
-std::array<CaseResult, 2> run_case_pair(const Campaign& c, long i, long j, IgrfCache& igrf, const RunOptions& opt,
-                                        const std::string& case_csv_dir = "");
+/// run_case of each of `indices`, advanced together a control step at a time: where their plants are in their
+/// common period (RunLoop::advance_lanes), their RK4 steps run in the lanes of one SIMD register, four (AVX) or
+/// two (SSE2) at a cost of about one run's steps alone. Each result is run_case's, bit for bit
+/// (tests/test_plant_lanes.cpp, tests/test_campaign.cpp), in the order of `indices`.
+std::vector<CaseResult> run_case_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& igrf,
+                                       const RunOptions& opt, const std::string& case_csv_dir = "");
 
 /// Called on the calling thread for each finished case, in completion order.
 using CaseDone = void (*)(CaseResult&& r, void* user);
-/// Runs `indices` on `jobs` worker threads, each taking two cases at a time (run_case_pair) while the others
-/// have cases left; each case's run takes `opt.stop` and `opt.environment_ahead` (set
+/// Runs `indices` on `jobs` worker threads, each taking up to four cases at a time (run_case_group, its share of
+/// the cases left); each case's run takes `opt.stop` and `opt.environment_ahead` (set
 /// it false for one thread per case, what `sunsim campaign` does). On RunOptions::stop the workers stop after their current case and
 /// Interrupted is thrown once they have joined (the finished cases were all handed to `done`).
 void run_cases(const Campaign& c, const std::vector<long>& indices, int jobs, IgrfCache& igrf,

@@ -43,9 +43,9 @@ class Integrator {
   /// Integrates to t1 and writes x(t1). Throws NumericalError (with t and the solver's reason) on failure.
   virtual void advance(double t1, double* x) = 0;
   virtual IntegratorStats stats() const = 0;
-  /// The fixed-step RK4 (method rk4) only, for Plant::advance_pair: the equal steps advance() takes over a span
-  /// (0 for another method or span <= 0), and recording that its state reached x at t1 by `steps` such steps
-  /// done outside it (the same bits; its counts as if advance(t1) had done them).
+  /// The fixed-step RK4 (method rk4) only, for Plant::advance_lanes: the equal steps advance() takes over a span
+  /// (0 for another method or span <= 0), and recording that a reset and an advance(t1) of `steps` such steps
+  /// were done outside it and reached x (the same bits): its state, time and counts as if they had been done here.
   virtual long rk4_steps(double span) const { (void)span; return 0; }
   virtual void rk4_done_outside(double t1, const double* x, long steps) { (void)t1; (void)x; (void)steps; }
 };

@@ -147,8 +147,8 @@ class FlushSubnormals {
   unsigned saved_ = 0;
 };
 
-/// run_simulation's loop a control step at a time, so that a campaign's worker can advance two runs in lockstep
-/// (advance_pair): `RunLoop r(...); while (r.sample()) r.advance(); return r.finish();` is run_simulation, bit
+/// run_simulation's loop a control step at a time, so that a campaign's worker can advance several runs in lockstep
+/// (advance_lanes): `RunLoop r(...); while (r.sample()) r.advance(); return r.finish();` is run_simulation, bit
 /// for bit. The caller holds a FlushSubnormals over the loop's life (construction included).
 class RunLoop {
  public:
@@ -162,11 +162,11 @@ class RunLoop {
   bool sample();
   /// The plant from sample k to k + 1 (after sample() returned true).
   void advance();
-  /// advance() of both runs, after sample() of each returned true, where both plants are in their common
-  /// period at the same instants (Plant::advance_pair): their RK4 steps run together, one run per SIMD lane,
-  /// with each run's bits, and the result is true. Otherwise nothing is done and the result is false: then
-  /// advance() each (so that a failure belongs to its run).
-  static bool advance_pair(RunLoop& a, RunLoop& b);
+  /// advance() of n runs (n <= max_plant_lanes), after sample() of each returned true: those whose plants are in
+  /// their common period at the same instants (Plant::advance_lanes) have their RK4 steps run together, one run
+  /// per SIMD lane, with each run's bits (advanced[i]); call advance() of each of the others (so that a failure
+  /// belongs to its run). Returns how many were advanced.
+  static int advance_lanes(RunLoop* const r[], int n, bool advanced[]);
   Summary finish();
 
  private:

@@ -1,7 +1,6 @@
 // campaign/cases.cpp — a campaign's cases: their values (pure functions of the campaign and the index), their
 // run configs, one case's run, and the worker threads that run many (campaign.hpp, campaign_run.hpp).
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <deque>
@@ -11,6 +10,7 @@
 #include "adcs/campaign_run.hpp"
 #include "adcs/error.hpp"
 #include "adcs/output.hpp"
+#include "adcs/plant_lanes.hpp"
 
 namespace adcs {
 
@@ -87,8 +87,8 @@ class CaseSink : public SampleSink {
 
 namespace {
 
-/// A case in progress, a control step at a time (RunLoop): what run_case does, so that a worker can run two in
-/// lockstep (run_case_pair). Every error but Interrupted ends it with its status.
+/// A case in progress, a control step at a time (RunLoop): what run_case does, so that a worker can run several
+/// in lockstep (run_case_group). Every error but Interrupted ends it with its status.
 class CaseRun {
  public:
   CaseRun(const Campaign& c, long i, IgrfCache& igrf, const RunOptions& opt, const std::string& case_csv_dir) {
@@ -119,7 +119,7 @@ class CaseRun {
   void advance() {
     guard([&] { loop_->advance(); });
   }
-  static bool advance_pair(CaseRun& a, CaseRun& b) { return RunLoop::advance_pair(*a.loop_, *b.loop_); }
+  RunLoop* loop() { return loop_.get(); }
   CaseResult result() && { return std::move(r_); }
 
  private:
@@ -174,26 +174,33 @@ CaseResult run_case(const Campaign& c, long i, IgrfCache& igrf, const RunOptions
   return std::move(run).result();
 }
 
-std::array<CaseResult, 2> run_case_pair(const Campaign& c, long i, long j, IgrfCache& igrf, const RunOptions& opt,
-                                        const std::string& case_csv_dir) {
+std::vector<CaseResult> run_case_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& igrf,
+                                       const RunOptions& opt, const std::string& case_csv_dir) {
   const FlushSubnormals ftz;
-  CaseRun a(c, i, igrf, opt, case_csv_dir), b(c, j, igrf, opt, case_csv_dir);
-  // in lockstep while both run; then the one left alone
-  while (a.running() && b.running()) {
-    const bool more_a = a.sample(), more_b = b.sample();
-    if (!more_a || !more_b) {
-      if (more_a) a.advance();
-      if (more_b) b.advance();
-      break;
-    }
-    if (!CaseRun::advance_pair(a, b)) {
-      a.advance();
-      b.advance();
+  std::vector<std::unique_ptr<CaseRun>> runs;
+  for (long i : indices) runs.push_back(std::make_unique<CaseRun>(c, i, igrf, opt, case_csv_dir));
+  // in lockstep: each running case's sample, then their plants' periods in SIMD lanes by fours (those that can
+  // take them together), each other's advance() alone
+  std::vector<CaseRun*> live;
+  std::vector<RunLoop*> loops;
+  for (;;) {
+    live.clear();
+    for (auto& r : runs)
+      if (r->running() && r->sample()) live.push_back(r.get());
+    if (live.empty()) break;
+    for (std::size_t g = 0; g < live.size(); g += max_plant_lanes) {
+      const int n = static_cast<int>(std::min<std::size_t>(max_plant_lanes, live.size() - g));
+      loops.clear();
+      for (int j = 0; j < n; ++j) loops.push_back(live[g + j]->loop());
+      bool advanced[max_plant_lanes];
+      RunLoop::advance_lanes(loops.data(), n, advanced);
+      for (int j = 0; j < n; ++j)
+        if (!advanced[j]) live[g + j]->advance();
     }
   }
-  for (CaseRun* r : {&a, &b})
-    while (r->running() && r->sample()) r->advance();
-  return {std::move(a).result(), std::move(b).result()};
+  std::vector<CaseResult> out;
+  for (auto& r : runs) out.push_back(std::move(*r).result());
+  return out;
 }
 
 void run_cases(const Campaign& c, const std::vector<long>& indices, int jobs, IgrfCache& igrf,
@@ -215,19 +222,19 @@ void run_cases(const Campaign& c, const std::vector<long>& indices, int jobs, Ig
         if (opt.stop && *opt.stop) throw Interrupted("stopped");
         const std::size_t n = indices.size(), k = next.fetch_add(1);
         if (k >= n) break;
-        // two cases at once (run_case_pair) while the other workers have cases left to take
-        const std::size_t j = n - k - 1 >= static_cast<std::size_t>(n_threads) ? next.fetch_add(1) : n;
-        if (j < n) {
-          std::array<CaseResult, 2> rs = run_case_pair(c, indices[k], indices[j], igrf, inner, case_csv_dir);
-          std::lock_guard<std::mutex> lock(m);
-          for (CaseResult& r : rs) ready.push_back(std::move(r));
-          cv.notify_one();
-        } else {
-          CaseResult r = run_case(c, indices[k], igrf, inner, case_csv_dir);
-          std::lock_guard<std::mutex> lock(m);
-          ready.push_back(std::move(r));
-          cv.notify_one();
+        // up to four cases at once (run_case_group): a worker's share of the cases left, so that the last ones
+        // still spread over the workers
+        const std::size_t share = (n - k + static_cast<std::size_t>(n_threads) - 1) / static_cast<std::size_t>(n_threads);
+        std::vector<long> group{indices[k]};
+        while (group.size() < std::min<std::size_t>(share, max_plant_lanes)) {
+          const std::size_t j = next.fetch_add(1);
+          if (j >= n) break;
+          group.push_back(indices[j]);
         }
+        std::vector<CaseResult> rs = run_case_group(c, group, igrf, inner, case_csv_dir);
+        std::lock_guard<std::mutex> lock(m);
+        for (CaseResult& r : rs) ready.push_back(std::move(r));
+        cv.notify_one();
       }
     } catch (const Interrupted&) {
       std::lock_guard<std::mutex> lock(m);

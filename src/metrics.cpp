@@ -91,13 +91,15 @@ void RunMetrics::add(const MetricsSample& s) {
   if (std::fabs(t - 6 * 3600.0) < 0.5 * dt_) sum_.wheel_speed_norm_6h = s.Omega_rw.norm();
   if (t > 6 * 3600.0 - 0.5 * dt_) sum_.wheel_speed_norm_max_after_6h = std::max(sum_.wheel_speed_norm_max_after_6h, s.Omega_rw.norm());
   if (std::fabs(t - 12 * 3600.0) < 0.5 * dt_) sum_.wheel_speed_norm_12h = s.Omega_rw.norm();
-  // disturbances
-  sum_.max_dist_torque_gg = std::max(sum_.max_dist_torque_gg, s.tau_gg_b.norm());
-  sum_.max_dist_torque_rmd = std::max(sum_.max_dist_torque_rmd, s.tau_rmd_b.norm());
-  sum_.max_dist_torque_aero = std::max(sum_.max_dist_torque_aero, s.tau_aero_b.norm());
-  sum_.max_dist_torque_srp = std::max(sum_.max_dist_torque_srp, s.tau_srp_b.norm());
-  sum_.max_dist_torque =
-      std::max(sum_.max_dist_torque, (s.tau_gg_b + s.tau_rmd_b + s.tau_aero_b + s.tau_srp_b).norm());
+  // disturbances (none: their norms are 0 and the maxima, at least 0, stay what they are)
+  if (s.disturbed) {
+    sum_.max_dist_torque_gg = std::max(sum_.max_dist_torque_gg, s.tau_gg_b.norm());
+    sum_.max_dist_torque_rmd = std::max(sum_.max_dist_torque_rmd, s.tau_rmd_b.norm());
+    sum_.max_dist_torque_aero = std::max(sum_.max_dist_torque_aero, s.tau_aero_b.norm());
+    sum_.max_dist_torque_srp = std::max(sum_.max_dist_torque_srp, s.tau_srp_b.norm());
+    sum_.max_dist_torque =
+        std::max(sum_.max_dist_torque, (s.tau_gg_b + s.tau_rmd_b + s.tau_aero_b + s.tau_srp_b).norm());
+  }
   // modes
   if (have_last_ && s.mode != last_mode_) ++sum_.mode_changes;
   if (!have_last_) {
@@ -108,7 +110,10 @@ void RunMetrics::add(const MetricsSample& s) {
     sum_.t_detumbled = t;
   }
   last_mode_ = s.mode;
-  last_ = s;
+  last_.t = s.t;
+  last_.point_err = s.point_err;
+  last_.sun_fraction = s.sun_fraction;
+  last_.Omega_rw = s.Omega_rw;
   have_last_ = true;
 }
 

@@ -141,6 +141,10 @@ double Plant::settle(double t1, double* x) const {
       os << "state is not finite (NaN or Inf) at t = " << t1 << " s";
       throw NumericalError(os.str());
     }
+  return project_to_limit(x);
+}
+
+double Plant::project_to_limit(double* x) const {
   double overshoot = 0;
   for (int j = 0; j < 3; ++j) {
     // A clamped wheel is held exactly; any residue of the prediction is rounding-sized. Project it back.
@@ -199,7 +203,7 @@ int Plant::advance_lanes(Plant* const p[], double* const x[], int n, double t, d
     Plant& a = *p[i];
     a.integ_->rk4_done_outside(t1, y[l], m);
     for (int j = 0; j < state_size; ++j) x[i][j] = y[l][j];
-    over[i] = a.settle(t1, x[i]);
+    over[i] = a.project_to_limit(x[i]);  // settle() but its finite check, done above
     advanced[i] = true;
     ++done;
   }

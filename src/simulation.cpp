@@ -285,9 +285,15 @@ bool RunLoop::sample() {
   const double t = r.t();
   double* x = r.x;
   if (r.opt.stop && *r.opt.stop) throw Interrupted("interrupted at " + at(t));
-  // 1. environment (copies: the next sample's may move the stream to its next block)
-  const EnvironmentSample env = r.env_stream.at(k);
-  const EnvironmentSample env_next = k < n_steps ? r.env_stream.at(k + 1) : env;
+  // 1. environment (this sample copied where the next one moves the stream to its next block)
+  const EnvironmentSample* this_sample = &r.env_stream.at(k);
+  EnvironmentSample copy;
+  if (k < n_steps && !r.env_stream.holds(k + 1)) {
+    copy = *this_sample;
+    this_sample = &copy;
+  }
+  const EnvironmentSample& env = *this_sample;
+  const EnvironmentSample& env_next = k < n_steps ? r.env_stream.at(k + 1) : env;
   const Vec3& b_i_next = env_next.b_i;
   // 2. sensors, from the true state (the quaternion renormalised)
   Vec4 q;
@@ -319,7 +325,7 @@ bool RunLoop::sample() {
   // 6. record: metrics at every sample, an output row every output_dt
   const Vec3 tau_applied = r.plant.applied_wheel_torque(t, x);
   const MetricsSample ms{t, pointing_error(s_b), Omega, tau_applied, act.m_mtq_b, env.sun_fraction, r.ctrl->mode(),
-                         dist.gg, dist.rmd, dist.aero, dist.srp};
+                         dist.gg, dist.rmd, dist.aero, dist.srp, r.disturbed};
   r.metrics.add(ms);
   if (k % r.out_every == 0 || k == n_steps)
     r.sink.on_sample(make_sample(t, env, q, D_b_i, x, s_b, D_b_i * env.b_i, tau_applied, act, ms, y, sc, r.light));

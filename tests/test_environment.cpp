@@ -26,6 +26,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -56,6 +57,14 @@ bool same_bits(EnvironmentSample a, const EnvironmentSample& b) {
          a.D_e_i == b.D_e_i &&
          a.orbit.nu == b.orbit.nu && a.orbit.E == b.orbit.E && a.orbit.M == b.orbit.M && !a.anomalies_pending;
 }
+/// Every field's bits (NaN anomalies pending included; not the padding).
+bool same_stored(const EnvironmentSample& a, const EnvironmentSample& b) {
+  const auto eq = [](const auto& x, const auto& y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  return eq(a.orbit.r_i, b.orbit.r_i) && eq(a.orbit.v_i, b.orbit.v_i) && eq(a.orbit.nu, b.orbit.nu) &&
+         eq(a.orbit.E, b.orbit.E) && eq(a.orbit.M, b.orbit.M) && eq(a.D_e_i, b.D_e_i) && eq(a.b_i, b.b_i) &&
+         eq(a.s_i, b.s_i) && eq(a.sun_distance, b.sun_distance) && eq(a.sun_fraction, b.sun_fraction) &&
+         eq(a.density, b.density) && a.anomalies_pending == b.anomalies_pending;
+}
 }  // namespace
 
 TEST_CASE("the stream is Environment::at bit for bit across its blocks", "[environment]") {
@@ -70,12 +79,26 @@ TEST_CASE("the stream is Environment::at bit for bit across its blocks", "[envir
     const Scenario sc = scenario(name, overrides);
     const Environment env(environment_settings(sc), igrf());
     EnvironmentStream stream(env, sc.control_dt, 10000);
-    long bad = 0;
-    for (long k = 0; k <= 10000; ++k)
-      if (!same_bits(stream.at(k), env.at(static_cast<double>(k) * sc.control_dt))) {
+    long bad = 0, stale = 0, holds_wrong = 0;
+    const EnvironmentSample* last = nullptr;
+    EnvironmentSample last_copy;
+    for (long k = 0; k <= 10000; ++k) {
+      // holds(k): at(k) leaves the last reference valid (the run loop keeps it) exactly inside the block at hand
+      const bool held = stream.holds(k);
+      long b = 0;
+      while (EnvironmentStream::block_start(b + 1) <= k) ++b;
+      if (k > 0 && held != (EnvironmentStream::block_start(b) < k)) ++holds_wrong;
+      const EnvironmentSample& s = stream.at(k);
+      if (held && last && !same_stored(*last, last_copy)) ++stale;
+      if (!same_bits(s, env.at(static_cast<double>(k) * sc.control_dt))) {
         if (bad++ < 3) UNSCOPED_INFO(name << " (" << overrides.back() << ") differs at k = " << k);
       }
+      last = &s;
+      last_copy = s;
+    }
     CHECK(bad == 0);
+    CHECK(stale == 0);
+    CHECK(holds_wrong == 0);
   }
   // the blocks grow from 256 samples (a short start-up), doubling up to 4096: 10 000 samples span blocks 0..5
   CHECK(EnvironmentStream::block_start(0) == 0);

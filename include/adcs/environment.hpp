@@ -142,8 +142,11 @@ class EnvironmentStream {
   EnvironmentStream(const Environment& env, double dt, long n, bool ahead = true, long every = 1);
   EnvironmentStream(const Environment& env, double dt, long n, bool ahead, long every, const Reads& reads);
   ~EnvironmentStream();
-  /// Sample k; k must not decrease between calls. The reference stays valid until the next call.
+  /// Sample k; k must not decrease between calls. The reference stays valid until a call for a sample it does
+  /// not hold (holds), which moves it to its next block.
   const EnvironmentSample& at(long k);
+  /// Whether at(k) would return from the block at hand, leaving the references it gave valid.
+  bool holds(long k) const { return k >= cur_start_ && k < cur_end_; }
 
  private:
   /// Block b into `out` (resized; its storage reused: every field of every sample is written).

@@ -70,6 +70,7 @@ struct MetricsSample {
   double sun_fraction;   // shadow function at t
   int mode;              // the flight software's mode after this sample's step (-1: none)
   Vec3 tau_gg_b, tau_rmd_b, tau_aero_b, tau_srp_b;  // N m, each disturbance at t
+  bool disturbed = true;  // false: the four are zero (a run without disturbance torques), their maxima stay 0
 };
 
 /// Accumulates the metrics sample by sample; summary() gives them at the end.
@@ -89,7 +90,10 @@ class RunMetrics {
  private:
   double dt_, Omega_max_;
   Summary sum_;
-  MetricsSample last_{};
+  struct Last {  // what the next sample and the end read of the last one
+    double t = 0, point_err = 0, sun_fraction = 0;
+    Vec3 Omega_rw = Vec3::Zero();
+  } last_;
   bool have_last_ = false;
   double start_below_1_ = 0, start_below_01_ = 0;  // start of the current run below the bound (-1: above)
   double sunlit_below_1_ = -1, sunlit_below_01_ = -1;

@@ -61,6 +61,7 @@ class Plant {
   int clamp_pattern(double t, const double* x) const;
   bool limit_reachable(double tc, double t1, const double* x) const;
   double settle(double t1, double* x) const;  // advance()'s end: the finite check and the limit's projection
+  double project_to_limit(double* x) const;   // the projection: a rounding-sized excess over the limit, back
 
   Model m_;
   WheelParams wp_;

@@ -238,7 +238,7 @@ void EnvironmentStream::launch_ahead() {
   }
 }
 
-const EnvironmentSample& EnvironmentStream::at(long k) {
+const EnvironmentSample& EnvironmentStream::next_block_at(long k) {
   while (k >= cur_end_) {
     ++cur_block_;
     cur_start_ = cur_end_;

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <sstream>
 #include <vector>
@@ -289,7 +290,12 @@ class Rk4Integrator final : public Integrator {
   }
   IntegratorStats stats() const override { return {steps_, evals_, restarts_}; }
   long rk4_steps(double span) const override {
-    return span > 0 ? std::max(1L, static_cast<long>(std::ceil(span / h_max_ - step_slack))) : 0;
+    // every period of a run has the same span, or nearly: the last one's count, computed once per span
+    if (span != memo_span_) {
+      memo_span_ = span;
+      memo_steps_ = span > 0 ? std::max(1L, static_cast<long>(std::ceil(span / h_max_ - step_slack))) : 0;
+    }
+    return memo_steps_;
   }
   void rk4_done_outside(double t1, const double* x, long steps) override {
     std::copy(x, x + n_, x_.begin());
@@ -320,6 +326,8 @@ class Rk4Integrator final : public Integrator {
   std::vector<double> x_, k1_, k2_, k3_, k4_, tmp_;
   double t_ = 0;
   long steps_ = 0, evals_ = 0, restarts_ = 0;
+  mutable double memo_span_ = std::numeric_limits<double>::quiet_NaN();  // rk4_steps' last span (NaN: none)
+  mutable long memo_steps_ = 0;
 };
 
 }  // namespace

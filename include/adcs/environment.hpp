@@ -144,13 +144,16 @@ class EnvironmentStream {
   ~EnvironmentStream();
   /// Sample k; k must not decrease between calls. The reference stays valid until a call for a sample it does
   /// not hold (holds), which moves it to its next block.
-  const EnvironmentSample& at(long k);
+  const EnvironmentSample& at(long k) {
+    return k < cur_end_ ? cur_[static_cast<std::size_t>(k - cur_start_)] : next_block_at(k);
+  }
   /// Whether at(k) would return from the block at hand, leaving the references it gave valid.
   bool holds(long k) const { return k >= cur_start_ && k < cur_end_; }
 
  private:
   /// Block b into `out` (resized; its storage reused: every field of every sample is written).
   void compute(long b, std::vector<EnvironmentSample>& out) const;
+  const EnvironmentSample& next_block_at(long k);  // at() past the block at hand
   void launch_ahead();  // keeps blocks_ahead blocks in flight (ahead_)
   void interpolate(long k0, long k1, std::vector<EnvironmentSample>& out) const;  // [k0, k1), every_ > 1
   static void lagrange_weights(double x, double* w);                  // at x for the nodes 0 .. nodes - 1

@@ -502,11 +502,13 @@ TEST_CASE("campaign CLI: an interrupted campaign resumes to the same outputs", "
     ref = d + "/ref2";
     REQUIRE(run_sunsim("campaign -q --config " + cfg2 + " -o " + ref).status == 0);
     REQUIRE(::mkdir((d + "/k").c_str(), 0755) == 0);
-    const std::string cmd = "timeout -s TERM 0.5 \"" + std::string(SUNSIM_BINARY) + "\" campaign -q --jobs 1 --config " +
-                            cfg2 + " -o " + d + "/k >/dev/null 2>&1";
+    // --preserve-status: sunsim's own status (timeout's 124 would also cover a signal that lands after the
+    // outputs are written, when the run ends complete with 0)
+    const std::string cmd = "timeout --preserve-status -s TERM 0.5 \"" + std::string(SUNSIM_BINARY) +
+                            "\" campaign -q --jobs 1 --config " + cfg2 + " -o " + d + "/k >/dev/null 2>&1";
     const int raw = std::system(cmd.c_str());
     const int st = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    CHECK((st == 143 || st == 124 || st == 0));
+    CHECK((st == 143 || st == 0));
     if (st != 0) CHECK(!file_exists(d + "/k/small.cases.csv"));
     REQUIRE(run_sunsim("campaign -q --config " + cfg2 + " -o " + d + "/k").status == 0);
   }

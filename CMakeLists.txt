@@ -97,10 +97,13 @@ else()
   endif()
   # Precompiled headers (build time only: the same headers, parsed once per target instead of once per file;
   # about 12 % off a cold Release build, where code generation rather than parsing takes most of the time).
-  # igrf.cpp keeps its own flags (-ffp-contract=off), so it is compiled without the library's.
+  # The files with their own -ffp-contract=off (igrf.cpp, the lanes and the scalar code they match) are compiled
+  # without them, so that no header's code comes in under other flags.
   if(SUNSIM_PCH)
     target_precompile_headers(adcs PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <string> <vector> <sstream>)
-    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp ${PROJECT_SOURCE_DIR}/src/plant_lanes.cpp
+                                ${PROJECT_SOURCE_DIR}/src/dynamics.cpp ${PROJECT_SOURCE_DIR}/src/integrator.cpp
+                                PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
   # Position-independent, so that the Python module can link this very library (SUNSIM_PREBUILT_ADCS); without
   # semantic interposition calls inside the library stay direct and inlinable as in PIE code (a campaign case:

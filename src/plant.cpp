@@ -161,9 +161,10 @@ int Plant::advance_lanes(Plant* const p[], double* const x[], int n, double t, d
                          bool advanced[]) {
   // advance(): the integrator reset at t, and with no wheel able to reach its limit (the guard's first pass),
   // RK4 to t1 in one go; the plants that can take that path, with the number of steps most of them take
+  for (int i = 0; i < n; ++i) advanced[i] = false;
+  n = std::min(n, max_plant_lanes);  // those past the lanes: their advance()
   long steps[max_plant_lanes];
   for (int i = 0; i < n; ++i) {
-    advanced[i] = false;
     const Plant& a = *p[i];
     steps[i] = a.m_.general || a.m_.u.dist || a.m_.u.clamp_mask ? 0 : a.integ_->rk4_steps(t1 - t);
     if (steps[i] != 0 && a.limit_reachable(t, t1, x[i])) steps[i] = 0;

@@ -5,6 +5,8 @@
 #include <emmintrin.h>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "lanes/inputs.hpp"
 
@@ -67,7 +69,10 @@ void in_lanes(const PlantLanes& p, int first, const double* const x[], double* c
 
 template <class Two, class Four>
 void dispatch(const PlantLanes& p, const double* const x[], double* const out[], Two&& two, Four&& four) {
-  if (p.n > 2 && plant_lanes_avx()) {
+  if (p.n < 1 || p.n > max_plant_lanes)
+    throw std::invalid_argument("PlantLanes: n = " + std::to_string(p.n) + " lanes; must be 1 to " +
+                                std::to_string(max_plant_lanes));
+  if (p.n > 2 && p.allow_avx && plant_lanes_avx()) {
     in_lanes<4>(p, 0, x, out, four);
     return;
   }
@@ -77,7 +82,9 @@ void dispatch(const PlantLanes& p, const double* const x[], double* const out[],
 }  // namespace
 
 bool plant_lanes_avx() {
-  static const bool avx = __builtin_cpu_supports("avx");
+  // the CPU and the OS run AVX (__builtin_cpu_supports checks that the OS saves the 256-bit registers), and the
+  // kernels were compiled for it
+  static const bool avx = lanes_avx_compiled() && __builtin_cpu_supports("avx");
   return avx;
 }
 

@@ -200,9 +200,13 @@ EnvironmentSettings environment_settings(const Scenario& sc) {
 #if defined(__SSE2__)
 FlushSubnormals::FlushSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040); }  // FTZ (bit 15), DAZ (bit 6)
 FlushSubnormals::~FlushSubnormals() { _mm_setcsr(saved_); }
+KeepSubnormals::KeepSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ & ~0x8040u); }
+KeepSubnormals::~KeepSubnormals() { _mm_setcsr(saved_); }
 #else
 FlushSubnormals::FlushSubnormals() = default;
 FlushSubnormals::~FlushSubnormals() = default;
+KeepSubnormals::KeepSubnormals() = default;
+KeepSubnormals::~KeepSubnormals() = default;
 #endif
 
 /// The run's state between its control samples: run_simulation's locals, in their order.
@@ -225,6 +229,7 @@ struct RunLoop::State {
         sensors(sc.sensors.model == SensorModel::realistic
                     ? std::make_unique<SensorSuite>(sc.sensors, sc.seed, sc.control_dt)
                     : nullptr),
+        x_set((initial_state(sc, x), true)),  // before the environment stream, as the loop always did
         n_steps(std::lround(sc.duration / sc.control_dt)),
         out_every(std::lround(sc.output_dt / sc.control_dt)),
         progress_every(std::max(1L, n_steps / 200)),
@@ -235,9 +240,7 @@ struct RunLoop::State {
         disturbed(sc.disturbances.any()),
         light(sink.content() == SampleSink::Content::light),
         env_stream(environment, sc.control_dt, n_steps, opt.environment_ahead, env_every, reads_of(disturbed, light, out_every)),
-        metrics(sc.control_dt, sc.wheels.Omega_max, env_stream.at(0).s_i) {
-    initial_state(sc, x);
-  }
+        metrics(sc.control_dt, sc.wheels.Omega_max, env_stream.at(0).s_i) {}
   /// What the loop reads of every sample: the orbit and the density for the disturbances; D_e_i in output rows.
   static EnvironmentStream::Reads reads_of(bool disturbed, bool light, long out_every) {
     EnvironmentStream::Reads r;
@@ -262,6 +265,7 @@ struct RunLoop::State {
   std::unique_ptr<SensorSuite> sensors;
   Vec3 m_held = Vec3::Zero();  // the coils' dipole held over the last period
   double x[state_size];
+  const bool x_set;
   const long n_steps, out_every, progress_every;
   const double rate;
   const long env_every;

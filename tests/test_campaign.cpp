@@ -339,12 +339,15 @@ TEST_CASE("cases run as a group give each the journal line it gets alone", "[cam
   SECTION("a group whose plants cannot all step together steps the others alone in lockstep") {
     json cj = json::parse(slurp(small_campaign(d, 4, 300, "mixed")));
     cj.erase("cases");
-    cj["sweep"] = {{"integrator.method", {"rk4", "cvode"}}, {"integrator.rk4_step_s", {0.1, 0.05}}};
+    cj["sweep"] = {{"integrator.method", {"rk4", "cvode_adams"}}, {"integrator.rk4_step_s", {0.1, 0.05}}};
+    cj["repeat"] = 2;  // cases 0, 1: RK4 at 0.1 s; 2, 3: RK4 at 0.05 s; 4 to 7: CVODE
     std::ofstream(d + "/mixed.json") << cj.dump();
     const Campaign c = load_campaign(d + "/mixed.json", data_dir);
-    alone_and_paired(c, 0, 1);  // RK4 steps of 0.1 s and of 0.05 s
-    alone_and_paired(c, 0, 2);  // RK4 and CVODE
-    alone_and_grouped(c, {0, 1, 2, 3});
+    REQUIRE(c.cases == 8);
+    alone_and_paired(c, 0, 2);  // RK4 steps of 0.1 s and of 0.05 s
+    alone_and_paired(c, 0, 4);  // RK4 and CVODE
+    // 0 and 1 together in lanes, 2 (other steps) and 4 (CVODE) alone, in lockstep
+    for (const CaseResult& r : alone_and_grouped(c, {0, 2, 1, 4})) CHECK(r.status == "ok");
   }
   SECTION("one fails before its first step") {
     json cj = json::parse(slurp(small_campaign(d, 8, 120, "fails")));

@@ -1,6 +1,6 @@
 // test_plant_lanes.cpp — runs' plants in the SIMD lanes of one register (plant_lanes.hpp) give each run the bits
 // it gets alone: the right-hand side lane by lane against gyrostat_rhs over random bodies, states and inputs, in 2
-// lanes (SSE2), 3 and 4 (AVX where the CPU has it, else pairs); whole control periods through
+// lanes (SSE2), 3 and 4 (AVX where the CPU has it, and as SSE2 pairs, the last one padded, either way); whole control periods through
 // Plant::advance_lanes against Plant::advance (the state, the reported excess, the integrator's counts), and the
 // plants it must leave to advance() (a wheel able to reach its limit, a clamped wheel, other RK4 steps) left
 // untouched while the others go on. The campaign's groups of whole cases: tests/test_campaign.cpp.
@@ -51,37 +51,41 @@ TEST_CASE("the right-hand side in SIMD lanes gives each lane the bits of gyrosta
   Draws d;
   INFO("4 lanes in one AVX register: " << plant_lanes_avx());
   long differing = 0, states = 0;
-  for (int lanes_n = 2; lanes_n <= max_plant_lanes; ++lanes_n)
-    for (int body = 0; body < 50; ++body) {
-      BodyParams bodies[max_plant_lanes] = {BodyParams(d.inertia(), 0.01 + 0.01 * std::fabs(d.n())),
-                                            BodyParams(d.inertia(), 0.02), BodyParams(d.inertia(), 0.015),
-                                            BodyParams(d.inertia(), 0.03)};
-      for (int i = 0; i < 300; ++i) {
-        const double t0 = 1e4 * std::fabs(d.n()), t = t0 + 0.1 * std::fabs(d.n());
-        PlantLanes lanes;
-        lanes.n = lanes_n;
-        HeldInputs u[max_plant_lanes];
-        double x[max_plant_lanes][10], lane[max_plant_lanes][10];
-        const double* xs[max_plant_lanes];
-        double* out[max_plant_lanes];
-        for (int l = 0; l < lanes_n; ++l) {
-          u[l] = d.inputs(t0);
-          const double scale = l % 2 ? 500.0 : 1.0;  // wheel-speed-sized entries everywhere in every other lane
-          for (double& v : x[l]) v = scale * d.n();
-          lanes.body[l] = &bodies[l];
-          lanes.u[l] = &u[l];
-          xs[l] = x[l];
-          out[l] = lane[l];
-        }
-        gyrostat_rhs_lanes(lanes, t, xs, out);
-        for (int l = 0; l < lanes_n; ++l) {
-          double ref[10];
-          gyrostat_rhs(bodies[l], u[l], t, x[l], ref);
-          ++states;
-          if (std::memcmp(lane[l], ref, sizeof ref) != 0) ++differing;
+  // avx false: SSE2 pairs where AVX runs (for 3 and 4 lanes: the last pair padded)
+  for (const bool avx : {true, false}) {
+    for (int lanes_n = 2; lanes_n <= max_plant_lanes; ++lanes_n)
+      for (int body = 0; body < 25; ++body) {
+        BodyParams bodies[max_plant_lanes] = {BodyParams(d.inertia(), 0.01 + 0.01 * std::fabs(d.n())),
+                                              BodyParams(d.inertia(), 0.02), BodyParams(d.inertia(), 0.015),
+                                              BodyParams(d.inertia(), 0.03)};
+        for (int i = 0; i < 300; ++i) {
+          const double t0 = 1e4 * std::fabs(d.n()), t = t0 + 0.1 * std::fabs(d.n());
+          PlantLanes lanes;
+          lanes.n = lanes_n;
+          lanes.allow_avx = avx;
+          HeldInputs u[max_plant_lanes];
+          double x[max_plant_lanes][10], lane[max_plant_lanes][10];
+          const double* xs[max_plant_lanes];
+          double* out[max_plant_lanes];
+          for (int l = 0; l < lanes_n; ++l) {
+            u[l] = d.inputs(t0);
+            const double scale = l % 2 ? 500.0 : 1.0;  // wheel-speed-sized entries everywhere in every other lane
+            for (double& v : x[l]) v = scale * d.n();
+            lanes.body[l] = &bodies[l];
+            lanes.u[l] = &u[l];
+            xs[l] = x[l];
+            out[l] = lane[l];
+          }
+          gyrostat_rhs_lanes(lanes, t, xs, out);
+          for (int l = 0; l < lanes_n; ++l) {
+            double ref[10];
+            gyrostat_rhs(bodies[l], u[l], t, x[l], ref);
+            ++states;
+            if (std::memcmp(lane[l], ref, sizeof ref) != 0) ++differing;
+          }
         }
       }
-    }
+  }
   INFO(differing << " of " << states << " states differ in at least one bit");
   CHECK(differing == 0);
 }
@@ -132,6 +136,7 @@ TEST_CASE("plants advanced together end with the bits each gets from advance", "
         for (int l = 0; l < n; ++l) {
           CHECK(together[l]->stats().steps == alone[l]->stats().steps);
           CHECK(together[l]->stats().rhs_evals == alone[l]->stats().rhs_evals);
+          CHECK(together[l]->stats().restarts == alone[l]->stats().restarts);
         }
       }
     }

@@ -9,6 +9,7 @@
 //   process) is dropped on reading. The outputs are a function of the set of lines, not of their order.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -50,6 +51,11 @@ CaseResult run_case(const Campaign& c, long i, IgrfCache& igrf, const RunOptions
 /// (tests/test_plant_lanes.cpp, tests/test_campaign.cpp), in the order of `indices`.
 std::vector<CaseResult> run_case_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& igrf,
                                        const RunOptions& opt, const std::string& case_csv_dir = "");
+/// The same, handing each case's result to `ended` as soon as it ends (its last sample or an error; cases that
+/// end at the same step in the order of `indices`), so that an Interrupted thrown later loses none of them.
+using CaseEnded = std::function<void(CaseResult&&)>;
+void run_case_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& igrf, const RunOptions& opt,
+                    const CaseEnded& ended, const std::string& case_csv_dir = "");
 
 /// Called on the calling thread for each finished case, in completion order.
 using CaseDone = void (*)(CaseResult&& r, void* user);

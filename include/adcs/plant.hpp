@@ -36,12 +36,13 @@ class Plant {
   /// Integrates x from t to t1 with the held inputs; throws NumericalError on a solver failure or a state that is
   /// not finite. Returns the largest rounding-sized excess of a wheel over its limit, projected back (rad/s).
   double advance(double t, double t1, double* x);
-  /// advance() of n plants (n <= max_plant_lanes) over the same period [t, t1], their RK4 steps together in SIMD
-  /// lanes (plant_lanes.hpp), those that are in their common period: the undisturbed gyrostat with ideal wheels,
-  /// no wheel clamped or able to reach its limit before t1, the fixed-step RK4 with the steps most of them take.
-  /// Each plant advanced (advanced[i]) and its state end as its advance() leaves them, bit for bit, and over[i]
-  /// is what advance() returns; the others (and all if fewer than two qualify, or a state that would not be
-  /// finite) are untouched: advance() each. Returns how many were advanced.
+  /// advance() of n plants over the same period [t, t1] (those past max_plant_lanes are left to advance()),
+  /// their RK4 steps together in SIMD lanes (plant_lanes.hpp), those that are in their common period: the
+  /// undisturbed gyrostat with ideal wheels, no wheel clamped or able to reach its limit before t1, the
+  /// fixed-step RK4 with the steps most of them take. Each plant advanced (advanced[i]) and its state end as its
+  /// advance() leaves them, bit for bit, and over[i] is what advance() returns; the others (and all if fewer
+  /// than two qualify, or a state that would not be finite) are untouched: advance() each. Returns how many
+  /// were advanced.
   static int advance_lanes(Plant* const p[], double* const x[], int n, double t, double t1, double over[],
                            bool advanced[]);
 

@@ -19,12 +19,13 @@ namespace adcs {
 
 constexpr int max_plant_lanes = 4;
 
-/// Lanes 0 .. n-1 (1 <= n <= max_plant_lanes): run l's parameters and held inputs (no disturbance torques, no
+/// Lanes 0 .. n-1 (1 <= n <= max_plant_lanes, else std::invalid_argument): run l's parameters and held inputs (no disturbance torques, no
 /// wheel clamped).
 struct PlantLanes {
   int n = 0;
   const BodyParams* body[max_plant_lanes] = {};
   const HeldInputs* u[max_plant_lanes] = {};
+  bool allow_avx = true;  // false: SSE2 pairs even where AVX runs (the tests hold both paths to the same bits)
 };
 
 /// gyrostat_rhs(*p.body[l], *p.u[l], t, x[l], xdot[l]) of each lane, bit for bit, for their common case (above).

@@ -147,6 +147,19 @@ class FlushSubnormals {
   unsigned saved_ = 0;
 };
 
+/// Inside a FlushSubnormals' scope, the usual arithmetic (subnormals kept) while it lives, and the flush again
+/// after: a campaign's worker reads its cases' configs and writes their results so, as outside a run.
+class KeepSubnormals {
+ public:
+  KeepSubnormals();
+  ~KeepSubnormals();
+  KeepSubnormals(const KeepSubnormals&) = delete;
+  KeepSubnormals& operator=(const KeepSubnormals&) = delete;
+
+ private:
+  unsigned saved_ = 0;
+};
+
 /// run_simulation's loop a control step at a time, so that a campaign's worker can advance several runs in lockstep
 /// (advance_lanes): `RunLoop r(...); while (r.sample()) r.advance(); return r.finish();` is run_simulation, bit
 /// for bit. The caller holds a FlushSubnormals over the loop's life (construction included).

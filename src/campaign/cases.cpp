@@ -4,6 +4,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <thread>
 
 #include "adcs/campaign.hpp"
@@ -93,11 +94,13 @@ class CaseRun {
  public:
   CaseRun(const Campaign& c, long i, IgrfCache& igrf, const RunOptions& opt, const std::string& case_csv_dir) {
     r_.index = i;
+    const IgrfModel* model = nullptr;
     guard([&] {
+      const KeepSubnormals usual;  // the config read as outside a run, whatever the caller holds
       const CaseSpec spec = case_spec(c, i);
       rc_ = std::make_unique<RunConfig>(case_config(c, spec));
       const Scenario& sc = rc_->scenario;
-      const IgrfModel& model = igrf.get(rc_->igrf_coeffs);
+      model = &igrf.get(rc_->igrf_coeffs);
       env_ = std::make_unique<EnvelopeSink>(sc.duration, c.outputs.envelope_bins);
       long every = 1;
       if (!case_csv_dir.empty()) {
@@ -105,8 +108,15 @@ class CaseRun {
         if (c.outputs.case_csv_interval_s > 0) every = std::lround(c.outputs.case_csv_interval_s / sc.output_dt);
       }
       sink_ = std::make_unique<CaseSink>(*env_, csv_.get(), every);
-      loop_ = std::make_unique<RunLoop>(sc, model, *sink_, opt);
     });
+    model_ = model;
+    opt_ = opt;
+  }
+  /// The run's loop (its construction computes the first environment block and checks the scenario, as
+  /// run_simulation does under the caller's FlushSubnormals).
+  void start() {
+    if (model_) guard([&] { loop_ = std::make_unique<RunLoop>(rc_->scenario, *model_, *sink_, opt_); });
+    model_ = nullptr;
   }
   bool running() const { return static_cast<bool>(loop_); }
   /// RunLoop::sample(); false when the case has ended (its last sample, or an error)
@@ -148,15 +158,18 @@ class CaseRun {
   }
   void end() {
     guard([&] {
-      const Summary sum = loop_->finish();
+      const Summary sum = loop_->finish();  // in the run's mode, as run_simulation
+      loop_.reset();
+      const KeepSubnormals usual;  // what follows the run, as after run_simulation
       if (csv_) csv_->commit();
       r_.metrics = summary_metrics(sum, rc_->scenario);
       r_.envelope = env_->values();
-      loop_.reset();
     });
   }
 
   CaseResult r_;
+  const IgrfModel* model_ = nullptr;  // set: the config is ready and start() not yet called
+  RunOptions opt_;
   std::unique_ptr<RunConfig> rc_;
   std::unique_ptr<EnvelopeSink> env_;
   std::unique_ptr<CsvWriter> csv_;
@@ -168,22 +181,39 @@ class CaseRun {
 
 CaseResult run_case(const Campaign& c, long i, IgrfCache& igrf, const RunOptions& opt,
                     const std::string& case_csv_dir) {
-  const FlushSubnormals ftz;
   CaseRun run(c, i, igrf, opt, case_csv_dir);
-  while (run.running() && run.sample()) run.advance();
+  {
+    const FlushSubnormals ftz;  // what run_simulation holds over a run
+    run.start();
+    while (run.running() && run.sample()) run.advance();
+  }
   return std::move(run).result();
 }
 
-std::vector<CaseResult> run_case_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& igrf,
-                                       const RunOptions& opt, const std::string& case_csv_dir) {
-  const FlushSubnormals ftz;
+namespace {
+/// run_case_group's loop: ended(j, result of indices[j]) as each case ends.
+template <class Ended>
+void run_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& igrf, const RunOptions& opt,
+               const std::string& case_csv_dir, Ended&& ended) {
   std::vector<std::unique_ptr<CaseRun>> runs;
   for (long i : indices) runs.push_back(std::make_unique<CaseRun>(c, i, igrf, opt, case_csv_dir));
+  std::vector<bool> delivered(runs.size(), false);
+  const auto deliver_ended = [&] {  // each case as it ends (its last sample or an error), in the group's order
+    for (std::size_t j = 0; j < runs.size(); ++j)
+      if (!delivered[j] && !runs[j]->running()) {
+        delivered[j] = true;
+        const KeepSubnormals usual;
+        ended(j, std::move(*runs[j]).result());
+      }
+  };
+  const FlushSubnormals ftz;  // what run_simulation holds over a run
+  for (auto& r : runs) r->start();
   // in lockstep: each running case's sample, then their plants' periods in SIMD lanes by fours (those that can
   // take them together), each other's advance() alone
   std::vector<CaseRun*> live;
   std::vector<RunLoop*> loops;
   for (;;) {
+    deliver_ended();
     live.clear();
     for (auto& r : runs)
       if (r->running() && r->sample()) live.push_back(r.get());
@@ -198,8 +228,19 @@ std::vector<CaseResult> run_case_group(const Campaign& c, const std::vector<long
         if (!advanced[j]) live[g + j]->advance();
     }
   }
-  std::vector<CaseResult> out;
-  for (auto& r : runs) out.push_back(std::move(*r).result());
+  deliver_ended();
+}
+}  // namespace
+
+void run_case_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& igrf, const RunOptions& opt,
+                    const CaseEnded& ended, const std::string& case_csv_dir) {
+  run_group(c, indices, igrf, opt, case_csv_dir, [&](std::size_t, CaseResult&& r) { ended(std::move(r)); });
+}
+
+std::vector<CaseResult> run_case_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& igrf,
+                                       const RunOptions& opt, const std::string& case_csv_dir) {
+  std::vector<CaseResult> out(indices.size());
+  run_group(c, indices, igrf, opt, case_csv_dir, [&](std::size_t j, CaseResult&& r) { out[j] = std::move(r); });
   return out;
 }
 
@@ -231,10 +272,14 @@ void run_cases(const Campaign& c, const std::vector<long>& indices, int jobs, Ig
           if (j >= n) break;
           group.push_back(indices[j]);
         }
-        std::vector<CaseResult> rs = run_case_group(c, group, igrf, inner, case_csv_dir);
-        std::lock_guard<std::mutex> lock(m);
-        for (CaseResult& r : rs) ready.push_back(std::move(r));
-        cv.notify_one();
+        run_case_group(
+            c, group, igrf, inner,
+            [&](CaseResult&& r) {  // handed on as each case ends, so that an interruption loses none
+              std::lock_guard<std::mutex> lock(m);
+              ready.push_back(std::move(r));
+              cv.notify_one();
+            },
+            case_csv_dir);
       }
     } catch (const Interrupted&) {
       std::lock_guard<std::mutex> lock(m);

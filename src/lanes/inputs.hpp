@@ -13,10 +13,10 @@ struct LaneInputs {
   double t0[L], b[3][L], b_rate[3][L], m[3][L], tau[3][L], J[9][L], J_rw[L], M[9][L];
 };
 
-/// lanes_rk4 of 4 lanes, compiled for AVX (lanes/avx.cpp): call it only where avx_lanes_available().
+/// lanes_rk4 of 4 lanes, compiled for AVX (lanes/avx.cpp): call it only where plant_lanes_avx() (plant_lanes.hpp).
 void rk4_lanes4_avx(const LaneInputs<4>& in, double t, double h, long m, double (&x)[lane_state][4]);
 void rhs_lanes4_avx(const LaneInputs<4>& in, double t, double (&x)[lane_state][4], double (&xdot)[lane_state][4]);
-/// Whether this CPU and OS run AVX (the 256-bit registers saved by the OS); in plant_lanes.cpp, not built for AVX.
-bool avx_lanes_available();
+/// Whether lanes/avx.cpp was compiled for AVX (false: its kernels are stubs, never to be called).
+bool lanes_avx_compiled();
 
 }  // namespace adcs

@@ -349,6 +349,29 @@ TEST_CASE("cases run as a group give each the journal line it gets alone", "[cam
     // 0 and 1 together in lanes, 2 (other steps) and 4 (CVODE) alone, in lockstep
     for (const CaseResult& r : alone_and_grouped(c, {0, 2, 1, 4})) CHECK(r.status == "ok");
   }
+  SECTION("one fails in its run, the others go on in lockstep") {
+    json cj = json::parse(slurp(small_campaign(d, 4, 300, "fails_in_run")));
+    cj.erase("cases");
+    cj.erase("dispersions");
+    json b = json::parse(slurp(src + "/configs/case4000.json"));
+    b["duration_s"] = 300;
+    b["integrator"]["max_steps"] = 10;  // CVODE at rtol 1e-14 needs more within the first period: too much work
+    b["integrator"]["rtol"] = 1e-14;
+    cj["base"] = b;
+    cj["sweep"] = {{"integrator.method", {"rk4", "cvode_adams"}}};
+    cj["repeat"] = 2;  // 0, 1: RK4 (in lanes together); 2, 3: CVODE, failing
+    std::ofstream(d + "/fails_in_run.json") << cj.dump();
+    const Campaign c = load_campaign(d + "/fails_in_run.json", data_dir);
+    const auto g = alone_and_grouped(c, {2, 0, 3, 1});
+    CHECK(g[0].status == "numerical_error");
+    CHECK(g[0].message.find("at t = ") != std::string::npos);
+    CHECK(g[1].status == "ok");
+    CHECK(g[3].status == "ok");
+    // handed on as they end: the failures first, each case once
+    std::vector<long> order;
+    run_case_group(c, {2, 0, 3, 1}, igrf, opt, [&](CaseResult&& r) { order.push_back(r.index); });
+    CHECK(order == std::vector<long>{2, 3, 0, 1});
+  }
   SECTION("one fails before its first step") {
     json cj = json::parse(slurp(small_campaign(d, 8, 120, "fails")));
     cj["dispersions"] = {{"controller.kp_Nm_rad", "uniform(-1, 1)"}};  // kp <= 0 is refused by the run's gate

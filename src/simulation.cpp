@@ -353,13 +353,15 @@ int RunLoop::advance_lanes(RunLoop* const r[], int n, bool advanced[]) {
   // the runs at the first one's instants
   const State& first = *r[0]->s_;
   const double t = first.t(), t1 = static_cast<double>(first.k + 1) / first.rate;
+  // a run at the same sample k of the same rate has the same t and t1, bit for bit
   Plant* plants[max_plant_lanes];
   double* xs[max_plant_lanes];
   Vec3 Omega[max_plant_lanes];
   int run_of[max_plant_lanes], m = 0;
   for (int i = 0; i < n; ++i) {
     State& s = *r[i]->s_;
-    if (s.t() != t || static_cast<double>(s.k + 1) / s.rate != t1) continue;
+    if ((s.k != first.k || s.rate != first.rate) && (s.t() != t || static_cast<double>(s.k + 1) / s.rate != t1))
+      continue;
     run_of[m] = i;
     plants[m] = &s.plant;
     xs[m] = s.x;

@@ -212,9 +212,13 @@ void run_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& i
   // take them together), each other's advance() alone
   std::vector<CaseRun*> live;
   std::vector<RunLoop*> loops;
+  std::size_t running = runs.size() + 1;  // forces the first hand-on (cases refused before their first step)
   for (;;) {
-    deliver_ended();
     live.clear();
+    std::size_t now_running = 0;
+    for (auto& r : runs) now_running += r->running();
+    if (now_running != running) deliver_ended();
+    running = now_running;
     for (auto& r : runs)
       if (r->running() && r->sample()) live.push_back(r.get());
     if (live.empty()) break;

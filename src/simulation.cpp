@@ -306,7 +306,7 @@ bool RunLoop::sample() {
   const Vec3 s_b = (D_b_i * env.s_i).normalized();  // truth (the sensors may see less)
   const SensorReadings y =
       r.sensors ? r.sensors->read({t, s_b, env.sun_fraction, w, D_b_i * env.b_i, Omega, r.m_held})
-                : ideal_sensors(D_b_i, env.s_i, env.b_i, w, Omega, env.sun_fraction, t);
+                : ideal_sensors_given_sun(s_b, D_b_i, env.b_i, w, Omega, env.sun_fraction, t);
   // 3. flight software, held to the next sample; 4. the actuators' own limits, whatever it asked for
   const Commands cmd = r.ctrl->step(y);
   const ActuatorCommands act = apply_actuator_limits(

@@ -23,5 +23,8 @@ struct SensorReadings {
 /// in penumbra the ideal sensors still give the direction.
 SensorReadings ideal_sensors(const Mat3& D_b_i, const Vec3& s_i, const Vec3& b_i, const Vec3& w_b_bi,
                              const Vec3& Omega_rw, double sun_fraction = 1.0, double t = 0.0);
+/// The same given the true direction s_b = (D_b_i s_i).normalized() (the run loop has it already): the same bits.
+SensorReadings ideal_sensors_given_sun(const Vec3& s_b, const Mat3& D_b_i, const Vec3& b_i, const Vec3& w_b_bi,
+                                       const Vec3& Omega_rw, double sun_fraction, double t);
 
 }  // namespace adcs

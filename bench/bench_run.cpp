@@ -17,6 +17,8 @@
 //   env_x, real_x the same for case4000_env.json and realistic4000.json, as multiples of case_cpu_s
 //   case_interp_cpu_s  case_cpu_s with environment_interval_s = 5 (the interpolated environment of the shipped
 //                 campaigns)
+//   case_group_cpu_s  per case, four copies of that case run as a campaign's worker runs a group of four
+//                 (RunLoop in lockstep, the plants' RK4 steps in SIMD lanes); group_x = it / case_interp_cpu_s
 // Every figure is the median of N repeats (default 5). Usage: bench_run [repeats=5] [duration_s=86400]
 #include <sys/wait.h>
 #include <time.h>
@@ -24,6 +26,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -34,6 +37,7 @@
 #include "adcs/envelope.hpp"
 #include "adcs/igrf.hpp"
 #include "adcs/output.hpp"
+#include "adcs/simulation.hpp"
 #include "adcs/units.hpp"
 
 using namespace adcs;
@@ -72,6 +76,40 @@ double case_cpu(const std::string& src, const std::string& name, const std::stri
   run_simulation(rc.scenario, igrf, envelope, opt);
   return thread_cpu_s() - c0;
 }
+/// CPU seconds per case of four copies of that case run as a campaign's worker runs a group of four: RunLoop
+/// a control step at a time in lockstep, the plants' RK4 steps together in SIMD lanes (run_case_group's loop).
+double group_case_cpu(const std::string& src, const std::string& name, const std::string& duration,
+                      const std::string& extra = "") {
+  std::vector<std::string> set = {"duration_s=" + duration};
+  if (!extra.empty()) set.push_back(extra);
+  const RunConfig rc = load_run_config(src + "/configs/" + name + ".json", set, src + "/data");
+  const IgrfModel igrf = IgrfModel::load(rc.igrf_coeffs);
+  RunOptions opt;
+  opt.environment_ahead = false;
+  std::vector<std::unique_ptr<EnvelopeSink>> sinks;
+  for (int j = 0; j < 4; ++j) sinks.push_back(std::make_unique<EnvelopeSink>(rc.scenario.duration, 240));
+  const double c0 = thread_cpu_s();
+  {
+    const FlushSubnormals ftz;
+    std::vector<std::unique_ptr<RunLoop>> loops;
+    RunLoop* r[4];
+    for (int j = 0; j < 4; ++j) {
+      loops.push_back(std::make_unique<RunLoop>(rc.scenario, igrf, *sinks[static_cast<std::size_t>(j)], opt));
+      r[j] = loops.back().get();
+    }
+    for (;;) {
+      bool more = true;
+      for (RunLoop* l : r) more = l->sample() && more;  // the copies end together
+      if (!more) break;
+      bool advanced[4];
+      RunLoop::advance_lanes(r, 4, advanced);
+      for (int j = 0; j < 4; ++j)
+        if (!advanced[j]) r[j]->advance();
+    }
+    for (RunLoop* l : r) (void)l->finish();
+  }
+  return (thread_cpu_s() - c0) / 4;
+}
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -89,7 +127,7 @@ int main(int argc, char** argv) {
   const std::string dir = ::mkdtemp(tmpl.data());
 
   std::vector<double> setup, sim, with_csv, igrf_us, rhs_ns, process, process_interp, first_step, cpu_ideal, cpu_env,
-      cpu_real, cpu_interp;
+      cpu_real, cpu_interp, cpu_group;
   const char* bin_env = std::getenv("SUNSIM_BINARY");
   const std::string sunsim = bin_env && *bin_env ? bin_env : SUNSIM_BINARY_PATH;
   long steps = 0;
@@ -141,6 +179,7 @@ int main(int argc, char** argv) {
     cpu_env.push_back(case_cpu(src, "case4000_env", duration));
     cpu_real.push_back(case_cpu(src, "realistic4000", duration));
     cpu_interp.push_back(case_cpu(src, "case4000", duration, "environment_interval_s=5"));
+    cpu_group.push_back(group_case_cpu(src, "case4000", duration, "environment_interval_s=5"));
 
     // micro-benchmarks
     const int n_igrf = 1000000;
@@ -188,12 +227,13 @@ int main(int argc, char** argv) {
   std::printf("  %-44s %12.2f\n", "  case4000_env.json, multiple of it", median(cpu_env) / ci);
   std::printf("  %-44s %12.2f\n", "  realistic4000.json, multiple of it", median(cpu_real) / ci);
   std::printf("  %-44s %12.3f\n", "  with environment_interval_s = 5, CPU (s)", median(cpu_interp));
+  std::printf("  %-44s %12.3f\n", "  and in a group of four (SIMD lanes), per case", median(cpu_group));
   std::printf("BENCH igrf_us=%.4f rhs_ns=%.1f step_us=%.3f setup_s=%.4f sim_s=%.3f csv_s=%.3f total_s=%.3f "
               "process_s=%.3f process_interp_s=%.3f first_step_ms=%.2f case_cpu_s=%.3f env_x=%.2f real_x=%.2f "
-              "case_interp_cpu_s=%.3f\n",
+              "case_interp_cpu_s=%.3f case_group_cpu_s=%.3f group_x=%.3f\n",
               median(igrf_us), median(rhs_ns), sim_s / steps * 1e6, setup_s, sim_s, csv_s,
               setup_s + median(with_csv), median(process), median(process_interp), median(first_step), ci,
               median(cpu_env) / ci,
-              median(cpu_real) / ci, median(cpu_interp));
+              median(cpu_real) / ci, median(cpu_interp), median(cpu_group), median(cpu_group) / median(cpu_interp));
   return 0;
 }

@@ -272,6 +272,7 @@ struct RunLoop::State {
   const bool wheel_model, coil_model, disturbed, light;
   EnvironmentStream env_stream;
   RunMetrics metrics;
+  HeldInputs held;  // the inputs sample() hands the plant (kept: built anew, its disturbance part cost a step)
   long k = 0;  // the control sample sample() does next, advance() starts from
 };
 
@@ -311,7 +312,7 @@ bool RunLoop::sample() {
   const Commands cmd = r.ctrl->step(y);
   const ActuatorCommands act = apply_actuator_limits(
       sc.wheels, sc.mtq, actuator_inputs(sc, r.wheel_model, r.coil_model, cmd, r.wheel_noise), Omega, sc.control_dt);
-  HeldInputs u;
+  HeldInputs& u = r.held;  // every field a period reads is set here or by hold(); the disturbances' only with them
   u.tau_rw_b = act.tau_rw_b;
   u.m_mtq_b = act.m_mtq_b;
   u.b_i = env.b_i;

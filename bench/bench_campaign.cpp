@@ -6,9 +6,6 @@
 //   bare_s        run_simulation alone on that config, no output (a sink that drops the samples), one thread
 //   case_s        what a campaign worker does: case_spec + case_config (the base + overrides through the gate) +
 //                 run with the EnvelopeSink + the summary metrics + the journal line (run_case + journal_line)
-//   grouped_case_s  the same cases as a worker runs them, four at a time (run_case_group: the plants' RK4 steps
-//                 in SIMD lanes), per case, median of 3 passes; grouped_ratio = grouped_case_s / the median of 3
-//                 passes of run_case alone, alternating with them
 // Times are CPU seconds of the process (all threads), so that other work on the machine does not count.
 // Prints the medians over `cases` cases and `overhead = case_s / standalone_s - 1` (the issue asks <= 5 %) and
 // `overhead_vs_bare = case_s / bare_s - 1` (what a case costs beyond the simulation itself), then a last line
@@ -29,7 +26,6 @@
 #include "adcs/config.hpp"
 #include "adcs/igrf.hpp"
 #include "adcs/output.hpp"
-#include "adcs/plant_lanes.hpp"
 
 using namespace adcs;
 
@@ -117,38 +113,14 @@ int main(int argc, char** argv) {
       if (r.status != "ok" || line.empty()) std::fprintf(stderr, "case %d: %s %s\n", i, r.status.c_str(), r.message.c_str());
     }
   }
-  // the cases as a campaign's worker runs them: in groups of four (run_case_group; RK4 in SIMD lanes), per case,
-  // against the same cases run alone (run_case), the two passes alternating
-  std::vector<double> grouped, alone;
-  for (int rep = 0; rep < 3; ++rep) {
-    std::vector<long> all;
-    for (long i = 0; i < cases; ++i) all.push_back(i);
-    {
-      const double t0 = cpu_now();
-      for (long i : all) (void)run_case(c, i, cache, one_thread);
-      alone.push_back(seconds_since(t0) / cases);
-    }
-    const double t0 = cpu_now();
-    for (std::size_t g = 0; g < all.size(); g += 4) {
-      const std::vector<long> group(all.begin() + static_cast<long>(g),
-                                    all.begin() + static_cast<long>(std::min(all.size(), g + 4)));
-      for (const CaseResult& r : run_case_group(c, group, cache, one_thread))
-        if (r.status != "ok" || journal_line(r).empty()) std::fprintf(stderr, "case %ld: %s\n", r.index, r.message.c_str());
-    }
-    grouped.push_back(seconds_since(t0) / cases);
-  }
-  const double s = median(standalone), b = median(bare), k = median(per_case), gk = median(grouped),
-               ak = median(alone);
+  const double s = median(standalone), b = median(bare), k = median(per_case);
   std::printf("campaign overhead per case, %d cases of %.0f s (medians)\n", cases, duration);
   std::printf("  standalone run (config, env thread, CSV, summary)  %8.4f s\n", s);
   std::printf("  bare run_simulation (no output, one thread)        %8.4f s\n", b);
   std::printf("  campaign case (spec, config, run, envelope, line)  %8.4f s\n", k);
   std::printf("  overhead vs standalone %+.1f %%, vs bare %+.1f %%\n", 100 * (k / s - 1), 100 * (k / b - 1));
-  std::printf("  campaign case in groups of four (SIMD lanes%s)   %8.4f s (%.2f of the case alone, %.4f s, in\n"
-              "  passes alternating with it)\n", plant_lanes_avx() ? ", AVX" : ", SSE2 pairs", gk, gk / ak, ak);
   std::printf("BENCH cases=%d duration_s=%.0f standalone_s=%.5f bare_s=%.5f case_s=%.5f overhead=%.4f "
-              "overhead_vs_bare=%.4f grouped_case_s=%.5f grouped_ratio=%.4f\n", cases, duration, s, b, k, k / s - 1,
-              k / b - 1, gk, gk / ak);
+              "overhead_vs_bare=%.4f\n", cases, duration, s, b, k, k / s - 1, k / b - 1);
   for (const char* f : {"/run.csv", "/run.summary.json", "/case.json", "/camp.json", "/base.json"})
     std::remove((dir + f).c_str());
   ::rmdir(dir.c_str());

@@ -17,8 +17,9 @@
 //   env_x, real_x the same for case4000_env.json and realistic4000.json, as multiples of case_cpu_s
 //   case_interp_cpu_s  case_cpu_s with environment_interval_s = 5 (the interpolated environment of the shipped
 //                 campaigns)
-//   case_group_cpu_s  per case, four copies of that case run as a campaign's worker runs a group of four
-//                 (RunLoop in lockstep, the plants' RK4 steps in SIMD lanes); group_x = it / case_interp_cpu_s
+//   case_group_cpu_s  per case, the shipped campaign's first four cases (campaign_acq4000.json, 24 h: case4000
+//                 dispersed, environment_interval_s 5) as its worker runs them, one group of four
+//                 (run_case_group: the plants' RK4 steps in SIMD lanes); group_x = it / case_interp_cpu_s
 // Every figure is the median of N repeats (default 5). Usage: bench_run [repeats=5] [duration_s=86400]
 #include <sys/wait.h>
 #include <time.h>
@@ -26,18 +27,18 @@
 
 #include <algorithm>
 #include <chrono>
-#include <memory>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "adcs/campaign.hpp"
+#include "adcs/campaign_run.hpp"
 #include "adcs/config.hpp"
 #include "adcs/dynamics.hpp"
 #include "adcs/envelope.hpp"
 #include "adcs/igrf.hpp"
 #include "adcs/output.hpp"
-#include "adcs/simulation.hpp"
 #include "adcs/units.hpp"
 
 using namespace adcs;
@@ -76,38 +77,16 @@ double case_cpu(const std::string& src, const std::string& name, const std::stri
   run_simulation(rc.scenario, igrf, envelope, opt);
   return thread_cpu_s() - c0;
 }
-/// CPU seconds per case of four copies of that case run as a campaign's worker runs a group of four: RunLoop
-/// a control step at a time in lockstep, the plants' RK4 steps together in SIMD lanes (run_case_group's loop).
-double group_case_cpu(const std::string& src, const std::string& name, const std::string& duration,
-                      const std::string& extra = "") {
-  std::vector<std::string> set = {"duration_s=" + duration};
-  if (!extra.empty()) set.push_back(extra);
-  const RunConfig rc = load_run_config(src + "/configs/" + name + ".json", set, src + "/data");
-  const IgrfModel igrf = IgrfModel::load(rc.igrf_coeffs);
+/// CPU seconds per case of the shipped campaign's first four cases (configs/campaign_acq4000.json, 24 h each),
+/// run as its worker runs them: one group of four (run_case_group: the plants' RK4 steps in SIMD lanes).
+double group_case_cpu(const std::string& src) {
+  const Campaign c = load_campaign(src + "/configs/campaign_acq4000.json", src + "/data");
+  IgrfCache igrf;
   RunOptions opt;
   opt.environment_ahead = false;
-  std::vector<std::unique_ptr<EnvelopeSink>> sinks;
-  for (int j = 0; j < 4; ++j) sinks.push_back(std::make_unique<EnvelopeSink>(rc.scenario.duration, 240));
   const double c0 = thread_cpu_s();
-  {
-    const FlushSubnormals ftz;
-    std::vector<std::unique_ptr<RunLoop>> loops;
-    RunLoop* r[4];
-    for (int j = 0; j < 4; ++j) {
-      loops.push_back(std::make_unique<RunLoop>(rc.scenario, igrf, *sinks[static_cast<std::size_t>(j)], opt));
-      r[j] = loops.back().get();
-    }
-    for (;;) {
-      bool more = true;
-      for (RunLoop* l : r) more = l->sample() && more;  // the copies end together
-      if (!more) break;
-      bool advanced[4];
-      RunLoop::advance_lanes(r, 4, advanced);
-      for (int j = 0; j < 4; ++j)
-        if (!advanced[j]) r[j]->advance();
-    }
-    for (RunLoop* l : r) (void)l->finish();
-  }
+  for (const CaseResult& r : run_case_group(c, {0, 1, 2, 3}, igrf, opt))
+    if (r.status != "ok") std::fprintf(stderr, "bench_run: campaign case %ld: %s\n", r.index, r.message.c_str());
   return (thread_cpu_s() - c0) / 4;
 }
 double median(std::vector<double> v) {
@@ -179,7 +158,7 @@ int main(int argc, char** argv) {
     cpu_env.push_back(case_cpu(src, "case4000_env", duration));
     cpu_real.push_back(case_cpu(src, "realistic4000", duration));
     cpu_interp.push_back(case_cpu(src, "case4000", duration, "environment_interval_s=5"));
-    cpu_group.push_back(group_case_cpu(src, "case4000", duration, "environment_interval_s=5"));
+    cpu_group.push_back(group_case_cpu(src));
 
     // micro-benchmarks
     const int n_igrf = 1000000;

@@ -198,15 +198,13 @@ EnvironmentSettings environment_settings(const Scenario& sc) {
 // x86 arithmetic is ~100x slower (a 30-day run took 110 s instead of 27 s). A value below 2.2e-308 is zero for
 // any physical purpose here. The previous mode is restored when the run ends.
 #if defined(__SSE2__)
-FlushSubnormals::FlushSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040); }  // FTZ (bit 15), DAZ (bit 6)
-FlushSubnormals::~FlushSubnormals() { _mm_setcsr(saved_); }
-KeepSubnormals::KeepSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ & ~0x8040u); }
-KeepSubnormals::~KeepSubnormals() { _mm_setcsr(saved_); }
+SubnormalMode::SubnormalMode(Mode m) : saved_(_mm_getcsr()) {
+  _mm_setcsr(m == flush ? saved_ | 0x8040u : saved_ & ~0x8040u);  // FTZ (bit 15), DAZ (bit 6)
+}
+SubnormalMode::~SubnormalMode() { _mm_setcsr(saved_); }
 #else
-FlushSubnormals::FlushSubnormals() = default;
-FlushSubnormals::~FlushSubnormals() = default;
-KeepSubnormals::KeepSubnormals() = default;
-KeepSubnormals::~KeepSubnormals() = default;
+SubnormalMode::SubnormalMode(Mode) {}
+SubnormalMode::~SubnormalMode() = default;
 #endif
 
 /// The run's state between its control samples: run_simulation's locals, in their order.
@@ -398,7 +396,7 @@ Summary RunLoop::finish() {
 
 Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt,
                        AttitudeController* fsw) {
-  const FlushSubnormals ftz;
+  const SubnormalMode ftz(SubnormalMode::flush);
   RunLoop run(sc, igrf, sink, opt, fsw);
   while (run.sample()) run.advance();
   return run.finish();

@@ -134,27 +134,17 @@ EnvironmentSettings environment_settings(const Scenario& sc);
 Summary run_simulation(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt = {},
                        AttitudeController* fsw = nullptr);
 
-/// Flushes subnormal numbers to zero in this thread while it lives (and restores the previous mode): a run's
-/// arithmetic is defined with it on. run_simulation holds one; a caller of RunLoop holds one around its runs.
-class FlushSubnormals {
+/// The thread's treatment of subnormal numbers while it lives, the previous one restored after. flush: to zero
+/// (FTZ and DAZ), the mode a run's arithmetic is defined in: run_simulation holds one, a caller of RunLoop holds
+/// one around its runs. keep: the usual arithmetic, inside a flush's scope (a campaign's worker reads its cases'
+/// configs and writes their results so, as outside a run).
+class SubnormalMode {
  public:
-  FlushSubnormals();
-  ~FlushSubnormals();
-  FlushSubnormals(const FlushSubnormals&) = delete;
-  FlushSubnormals& operator=(const FlushSubnormals&) = delete;
-
- private:
-  unsigned saved_ = 0;
-};
-
-/// Inside a FlushSubnormals' scope, the usual arithmetic (subnormals kept) while it lives, and the flush again
-/// after: a campaign's worker reads its cases' configs and writes their results so, as outside a run.
-class KeepSubnormals {
- public:
-  KeepSubnormals();
-  ~KeepSubnormals();
-  KeepSubnormals(const KeepSubnormals&) = delete;
-  KeepSubnormals& operator=(const KeepSubnormals&) = delete;
+  enum Mode { flush, keep };
+  explicit SubnormalMode(Mode m);
+  ~SubnormalMode();
+  SubnormalMode(const SubnormalMode&) = delete;
+  SubnormalMode& operator=(const SubnormalMode&) = delete;
 
  private:
   unsigned saved_ = 0;
@@ -162,7 +152,7 @@ class KeepSubnormals {
 
 /// run_simulation's loop a control step at a time, so that a campaign's worker can advance several runs in lockstep
 /// (advance_lanes): `RunLoop r(...); while (r.sample()) r.advance(); return r.finish();` is run_simulation, bit
-/// for bit. The caller holds a FlushSubnormals over the loop's life (construction included).
+/// for bit. The caller holds a SubnormalMode(flush) over the loop's life (construction included).
 class RunLoop {
  public:
   RunLoop(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt = {},

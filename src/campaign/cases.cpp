@@ -96,7 +96,6 @@ class CaseRun {
     r_.index = i;
     const IgrfModel* model = nullptr;
     guard([&] {
-      const KeepSubnormals usual;  // the config read as outside a run, whatever the caller holds
       const CaseSpec spec = case_spec(c, i);
       rc_ = std::make_unique<RunConfig>(case_config(c, spec));
       const Scenario& sc = rc_->scenario;
@@ -113,7 +112,7 @@ class CaseRun {
     opt_ = opt;
   }
   /// The run's loop (its construction computes the first environment block and checks the scenario, as
-  /// run_simulation does under the caller's FlushSubnormals).
+  /// run_simulation does under the caller's SubnormalMode(flush)).
   void start() {
     if (model_) guard([&] { loop_ = std::make_unique<RunLoop>(rc_->scenario, *model_, *sink_, opt_); });
     model_ = nullptr;
@@ -160,7 +159,7 @@ class CaseRun {
     guard([&] {
       const Summary sum = loop_->finish();  // in the run's mode, as run_simulation
       loop_.reset();
-      const KeepSubnormals usual;  // what follows the run, as after run_simulation
+      const SubnormalMode usual(SubnormalMode::keep);  // what follows the run, as after run_simulation
       if (csv_) csv_->commit();
       r_.metrics = summary_metrics(sum, rc_->scenario);
       r_.envelope = env_->values();
@@ -183,7 +182,7 @@ CaseResult run_case(const Campaign& c, long i, IgrfCache& igrf, const RunOptions
                     const std::string& case_csv_dir) {
   CaseRun run(c, i, igrf, opt, case_csv_dir);
   {
-    const FlushSubnormals ftz;  // what run_simulation holds over a run
+    const SubnormalMode ftz(SubnormalMode::flush);  // what run_simulation holds over a run
     run.start();
     while (run.running() && run.sample()) run.advance();
   }
@@ -202,11 +201,11 @@ void run_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& i
     for (std::size_t j = 0; j < runs.size(); ++j)
       if (!delivered[j] && !runs[j]->running()) {
         delivered[j] = true;
-        const KeepSubnormals usual;
+        const SubnormalMode usual(SubnormalMode::keep);
         ended(j, std::move(*runs[j]).result());
       }
   };
-  const FlushSubnormals ftz;  // what run_simulation holds over a run
+  const SubnormalMode ftz(SubnormalMode::flush);  // what run_simulation holds over a run
   for (auto& r : runs) r->start();
   // in lockstep: each running case's sample, then their plants' periods in SIMD lanes by fours (those that can
   // take them together), each other's advance() alone

@@ -80,8 +80,10 @@ else()
   target_compile_options(adcs PRIVATE ${SUNSIM_WARNINGS})
   # The batched IGRF (src/igrf.cpp) is bit-identical to the point-by-point one only if no multiply-add is fused:
   # said explicitly for this file, whatever the compiler's default (GCC's in GNU mode, Clang's: contraction on).
+  # -fno-math-errno lets a kernel take the square roots of its lanes in one instruction (the same correctly
+  # rounded results; only errno, which nothing reads, is not set for a negative argument).
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
     # and the plant's period in SIMD lanes (plant_lanes.cpp, lanes/avx.cpp) is bit-identical to the scalar
     # right-hand side and RK4 (dynamics.cpp, integrator.cpp) only if none fuses one (with an FMA target,
     # -march=native)

@@ -443,6 +443,13 @@ Vec3 IgrfModel::field_ned_nT(double year_dec, const Geodetic& p) const {
 #if defined(__GNUC__)
 #define SUNSIM_IGRF_LANES 1
 #define SUNSIM_IGRF_INLINE inline __attribute__((always_inline))
+#define SUNSIM_IGRF_INLINE_LAMBDA __attribute__((always_inline))
+// The kernels' degree loop stays a loop, and its order loop is unrolled twice only: fully unrolled (as the single
+// point's loops are) a 4-lane kernel is ~4 400 instructions, more than the CPU's decoded-instruction cache holds,
+// and ran at 0.123 us per point against 0.101 us rolled (bench_igrf on this project's machine; a loop has to
+// predict its exit once per degree, which costs less).
+#define SUNSIM_IGRF_ROLLED _Pragma("GCC unroll 1")
+#define SUNSIM_IGRF_UNROLL2 _Pragma("GCC unroll 2")
 namespace {
 template <int W>
 struct LanesOf;
@@ -512,21 +519,16 @@ SUNSIM_IGRF_INLINE void IgrfModel::lanes_geodetic(std::size_t iv, const double* 
   const V ratio = reference_radius_km / r;
   V rr = ratio * ratio;
   V x = zero, y = zero, z = zero;
-  SUNSIM_IGRF_UNROLL
+  SUNSIM_IGRF_ROLLED
   for (int n = 1; n <= nmax; ++n) {
     const int k0 = slot(n, 0), k1 = slot(n - 1, 0);
     const int k2 = n >= 2 ? slot(n - 2, 0) : 0;
     const V p0 = rec_a_[k0] * ct_c * pt[k1] - rec_b_[k0] * pt[k2];
     pt[k0] = p0;
     V s_g = zero, s_h = zero, e_g = zero, e_h = zero, w_g = zero, w_h = zero;
-    SUNSIM_IGRF_UNROLL
-    for (int m = 1; m <= n; ++m) {
+    // the terms of order m (the derivative's e-term below the diagonal only), added in the scalar code's order
+    auto terms = [&](int m, V pk, bool below) SUNSIM_IGRF_INLINE_LAMBDA {
       const int k = k0 + m;
-      V pk;
-      if (m < n)
-        pk = rec_a_[k] * ct_c * pt[k1 + m] - rec_b_[k] * pt[k2 + m];
-      else
-        pk = n == 1 ? one_v : rec_a_[k] * st_c * pt[k1 + n - 1];
       pt[k] = pk;
       const Coef& cf = c[k];
       const V gh_g = cf.g + dt * cf.dg;  // [1, Eq. 2]
@@ -537,12 +539,18 @@ SUNSIM_IGRF_INLINE void IgrfModel::lanes_geodetic(std::size_t iv, const double* 
       s_h += ghc_h * pk;
       e_g += gh_g * mc[m] * pk;
       e_h += gh_h * ms[m] * pk;
-      if (m < n) {
+      if (below) {
         const V ep = deriv_e_[k] * pt[k1 + m];
         w_g += ghc_g * ep;
         w_h += ghc_h * ep;
       }
+    };
+    SUNSIM_IGRF_UNROLL2
+    for (int m = 1; m < n; ++m) {
+      const int k = k0 + m;
+      terms(m, rec_a_[k] * ct_c * pt[k1 + m] - rec_b_[k] * pt[k2 + m], true);
     }
+    terms(n, n == 1 ? one_v : rec_a_[k0 + n] * st_c * pt[k1 + n - 1], false);
     const V s_n = s_g + s_h;
     const Coef& c0 = c[k0];
     const V g0 = c0.g + dt * c0.dg;

@@ -272,6 +272,15 @@ struct RunLoop::State {
   RunMetrics metrics;
   HeldInputs held;  // the inputs sample() hands the plant (kept: built anew, its disturbance part cost a step)
   long k = 0;  // the control sample sample() does next, advance() starts from
+  // What sense() hands act() at sample k.
+  struct Sensed {
+    const EnvironmentSample* env = nullptr;       // this sample (in the stream, or `copy`)
+    const EnvironmentSample* env_next = nullptr;  // the next (in the stream)
+    EnvironmentSample copy;  // this sample where the next one moves the stream to its next block
+    Vec4 q;                  // the state's quaternion, renormalised
+    Mat3 D_b_i;
+    Vec3 s_b;  // the true Sun direction in the body
+  } sensed;
 };
 
 RunLoop::RunLoop(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, const RunOptions& opt,
@@ -281,28 +290,44 @@ RunLoop::RunLoop(const Scenario& sc, const IgrfModel& igrf, SampleSink& sink, co
 RunLoop::~RunLoop() = default;
 
 bool RunLoop::sample() {
+  sense();
+  return act();
+}
+
+void RunLoop::sense() {
   State& r = *s_;
+  State::Sensed& p = r.sensed;
+  const long k = r.k, n_steps = r.n_steps;
+  const double t = r.t();
+  double* x = r.x;
+  if (r.opt.stop && *r.opt.stop) throw Interrupted("interrupted at " + at(t));
+  // 1. environment (this sample copied where the next one moves the stream to its next block)
+  p.env = &r.env_stream.at(k);
+  if (k < n_steps && !r.env_stream.holds(k + 1)) {
+    p.copy = *p.env;
+    p.env = &p.copy;
+  }
+  const EnvironmentSample& env = *p.env;
+  p.env_next = k < n_steps ? &r.env_stream.at(k + 1) : p.env;
+  // 2. the true attitude (the quaternion renormalised) and Sun direction (the sensors may see less): act() reads
+  // the sensors
+  p.D_b_i = renormalise(x, t, r.metrics, p.q);
+  p.s_b = (p.D_b_i * env.s_i).normalized();
+}
+
+bool RunLoop::act() {
+  State& r = *s_;
+  const State::Sensed& p = r.sensed;
   const Scenario& sc = r.sc;
   const long k = r.k, n_steps = r.n_steps;
   const double rate = r.rate;
   const double t = r.t();
   double* x = r.x;
-  if (r.opt.stop && *r.opt.stop) throw Interrupted("interrupted at " + at(t));
-  // 1. environment (this sample copied where the next one moves the stream to its next block)
-  const EnvironmentSample* this_sample = &r.env_stream.at(k);
-  EnvironmentSample copy;
-  if (k < n_steps && !r.env_stream.holds(k + 1)) {
-    copy = *this_sample;
-    this_sample = &copy;
-  }
-  const EnvironmentSample& env = *this_sample;
-  const EnvironmentSample& env_next = k < n_steps ? r.env_stream.at(k + 1) : env;
-  const Vec3& b_i_next = env_next.b_i;
-  // 2. sensors, from the true state (the quaternion renormalised)
-  Vec4 q;
-  const Mat3 D_b_i = renormalise(x, t, r.metrics, q);
+  const EnvironmentSample& env = *p.env;
+  const Vec3& b_i_next = p.env_next->b_i;
+  const Mat3& D_b_i = p.D_b_i;
   const Vec3 w(x[4], x[5], x[6]), Omega(x[7], x[8], x[9]);
-  const Vec3 s_b = (D_b_i * env.s_i).normalized();  // truth (the sensors may see less)
+  const Vec3& s_b = p.s_b;
   const SensorReadings y =
       r.sensors ? r.sensors->read({t, s_b, env.sun_fraction, w, D_b_i * env.b_i, Omega, r.m_held})
                 : ideal_sensors_given_sun(s_b, D_b_i, env.b_i, w, Omega, env.sun_fraction, t);
@@ -319,8 +344,8 @@ bool RunLoop::sample() {
   if (r.disturbed) {
     u.dist = &sc.disturbances;
     u.J_b = &sc.J_b;
-    u.dist_env = disturbance_environment(env, env_next, rate);
-    dist = disturbance_torques(sc.disturbances, sc.J_b, quat_from_wxyz(q), D_b_i * env.b_i, u.dist_env, 0);
+    u.dist_env = disturbance_environment(env, *p.env_next, rate);
+    dist = disturbance_torques(sc.disturbances, sc.J_b, quat_from_wxyz(p.q), D_b_i * env.b_i, u.dist_env, 0);
     u.tau_ext_bound = dist.sum().norm();
   }
   r.plant.hold(t, x, u, b_i_next);
@@ -331,7 +356,7 @@ bool RunLoop::sample() {
                          dist.gg, dist.rmd, dist.aero, dist.srp, r.disturbed};
   r.metrics.add(ms);
   if (k % r.out_every == 0 || k == n_steps)
-    r.sink.on_sample(make_sample(t, env, q, D_b_i, x, s_b, D_b_i * env.b_i, tau_applied, act, ms, y, sc, r.light));
+    r.sink.on_sample(make_sample(t, env, p.q, D_b_i, x, s_b, D_b_i * env.b_i, tau_applied, act, ms, y, sc, r.light));
   if (r.opt.progress && k % r.progress_every == 0)
     r.opt.progress(n_steps ? static_cast<double>(k) / n_steps : 1.0, t, r.opt.progress_user);
   return k != n_steps;

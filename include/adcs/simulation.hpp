@@ -163,6 +163,12 @@ class RunLoop {
   /// Control sample k (from 0): environment, sensors, flight software, the actuators' limits, the plant's held
   /// inputs, metrics and the output row. false at the last sample (t = duration): then finish().
   bool sample();
+  /// sample() in two parts, for a driver of several runs that does the first part of each, then the second of
+  /// each: sense() = the environment sample and the true attitude and Sun direction (a short chain of square
+  /// roots and divisions from the state, which the CPU then overlaps across the runs: a campaign group's case
+  /// -6 % of CPU); act() = the rest, with sample()'s result. The same operations as sample(), in its order.
+  void sense();
+  bool act();
   /// The plant from sample k to k + 1 (after sample() returned true).
   void advance();
   /// advance() of n runs (n <= max_plant_lanes), after sample() of each returned true: those whose plants are in

@@ -119,9 +119,15 @@ class CaseRun {
   }
   bool running() const { return static_cast<bool>(loop_); }
   /// RunLoop::sample(); false when the case has ended (its last sample, or an error)
-  bool sample() {
+  bool sample() { return sense() && act(); }
+  /// RunLoop::sense(), then act() (together sample()): false when the case has failed or ended
+  bool sense() {
+    guard([&] { loop_->sense(); });
+    return running();
+  }
+  bool act() {
     bool more = false;
-    guard([&] { more = loop_->sample(); });
+    guard([&] { more = loop_->act(); });
     if (!more && loop_) end();
     return more;
   }
@@ -209,7 +215,7 @@ void run_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& i
   for (auto& r : runs) r->start();
   // in lockstep: each running case's sample, then their plants' periods in SIMD lanes by fours (those that can
   // take them together), each other's advance() alone
-  std::vector<CaseRun*> live;
+  std::vector<CaseRun*> sensed, live;
   std::vector<RunLoop*> loops;
   std::size_t running = runs.size() + 1;  // forces the first hand-on (cases refused before their first step)
   for (;;) {
@@ -218,8 +224,12 @@ void run_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& i
     for (auto& r : runs) now_running += r->running();
     if (now_running != running) deliver_ended();
     running = now_running;
+    // each running case's sample in two parts: the first of each, then the second (RunLoop::sense)
+    sensed.clear();
     for (auto& r : runs)
-      if (r->running() && r->sample()) live.push_back(r.get());
+      if (r->running() && r->sense()) sensed.push_back(r.get());
+    for (CaseRun* r : sensed)
+      if (r->act()) live.push_back(r);
     if (live.empty()) break;
     for (std::size_t g = 0; g < live.size(); g += max_plant_lanes) {
       const int n = static_cast<int>(std::min<std::size_t>(max_plant_lanes, live.size() - g));

@@ -26,8 +26,14 @@ Plant::Plant(const Mat3& J_b, const WheelParams& wheels, const IntegratorSetting
     for (int mask = 0; mask < 8; ++mask) m_.general_M_inv[mask] = general_system_inverse(m_.body, imperfect->axes, mask);
   }
   integ_ = make_integrator(integrator, state_size, &Plant::rhs, &m_);
+  limit_.J_b = m_.body.J_b;
+  limit_.J_rw = wp_.J_rw;
+  limit_.inv_J_rw = 1.0 / wp_.J_rw;
+  limit_.Omega_max = wp_.Omega_max;
   for (int mask = 0; mask < 8; ++mask)  // the system inverses of every clamp pattern (the general ones: above)
-    M_inv_norm_ = std::max(M_inv_norm_, (m_.general ? m_.general_M_inv[mask] : m_.body.M_inv(mask)).norm());
+    limit_.M_inv_norm =
+        std::max(limit_.M_inv_norm, (m_.general ? m_.general_M_inv[mask] : m_.body.M_inv(mask)).norm());
+  limit_.J_b_norm1 = m_.body.J_b.cwiseAbs().colwise().sum().maxCoeff();
 }
 
 void Plant::Model::rhs(const HeldInputs& in, double t, const double* x, double* xdot) const {
@@ -88,17 +94,31 @@ Vec3 Plant::applied_wheel_torque(double t, const double* x) const {
 /// Whether a wheel could reach its limit before t1, even at a bound of its acceleration:
 /// |dOmega_k/dt| <= |tau_k| / J_rw + |dw/dt|, |dw/dt| <= |M^-1| (|m| |b| + |tau| + |w| |H|) (2x margin).
 /// (The disturbance torques are far below the wheels' torque and are covered by the margin's factor 2.)
-bool Plant::limit_reachable(double tc, double t1, const double* x) const {
-  const Vec3 w_now(x[4], x[5], x[6]), Om_now(x[7], x[8], x[9]);
-  const double H = (m_.body.J_b * w_now + wp_.J_rw * Om_now).norm();
-  const double b_max = std::max(m_.u.b_i.norm(), b_i_next_.norm());
-  const double wdot_max =
-      2 * M_inv_norm_ * (m_.u.m_mtq_b.norm() * b_max + m_.u.tau_rw_b.norm() + w_now.norm() * H + m_.u.tau_ext_bound);
-  bool reachable = false;
+bool WheelLimitBound::reachable(const Vec3& w, const Vec3& Omega, const HeldInputs& u, const Vec3& b_i_next,
+                                double dt) const {
+  const double H = (J_b * w + J_rw * Omega).norm();
+  const double b_max = std::max(u.b_i.norm(), b_i_next.norm());
+  const double wdot_max = 2 * M_inv_norm * (u.m_mtq_b.norm() * b_max + u.tau_rw_b.norm() + w.norm() * H + u.tau_ext_bound);
+  bool any = false;
   for (int j = 0; j < 3; ++j)
-    reachable |= wp_.Omega_max - std::fabs(Om_now[j]) <=
-                 (std::fabs(m_.u.tau_rw_b[j]) / wp_.J_rw + wdot_max) * (t1 - tc) * 2;
-  return reachable;
+    any |= Omega_max - std::fabs(Omega[j]) <= (std::fabs(u.tau_rw_b[j]) / J_rw + wdot_max) * dt * 2;
+  return any;
+}
+
+bool WheelLimitBound::ruled_out(const Vec3& w, const Vec3& Omega, const HeldInputs& u, const Vec3& b_i_next,
+                                double dt) const {
+  const double w1 = w.cwiseAbs().sum(), om1 = Omega.cwiseAbs().sum();
+  const double b1 = std::max(u.b_i.cwiseAbs().sum(), b_i_next.cwiseAbs().sum());
+  const double H1 = J_b_norm1 * w1 + J_rw * om1;
+  const double wdot1 =
+      2 * M_inv_norm * (u.m_mtq_b.cwiseAbs().sum() * b1 + u.tau_rw_b.cwiseAbs().sum() + w1 * H1 + u.tau_ext_bound);
+  const double bound = (u.tau_rw_b.cwiseAbs().maxCoeff() * inv_J_rw + wdot1) * dt * 2 * (1 + 1e-9);
+  return Omega_max - Omega.cwiseAbs().maxCoeff() > bound;
+}
+
+bool Plant::limit_reachable(double tc, double t1, const double* x) const {
+  const Vec3 w(x[4], x[5], x[6]), Omega(x[7], x[8], x[9]);
+  return !limit_.ruled_out(w, Omega, m_.u, b_i_next_, t1 - tc) && limit_.reachable(w, Omega, m_.u, b_i_next_, t1 - tc);
 }
 
 double Plant::advance(double t, double t1, double* x) {

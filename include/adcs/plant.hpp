@@ -19,6 +19,23 @@
 
 namespace adcs {
 
+/// The event location's first question: can a wheel reach its speed limit within a period of length dt, from
+/// the body rate w and wheel speeds Omega with the held inputs u and the field at the period's end b_i_next?
+/// reachable(): the bound the plant decides by, from the largest acceleration the inputs and the gyroscopic
+/// torque allow, 2 M_inv_norm (|m| max|b| + |tau_rw| + |w| |H| + tau_ext), doubled again over the period.
+/// ruled_out(): a cheaper form of it, 1-norms for 2-norms (|v|_2 <= |v|_1, |J_b w + J_rw Omega| <= J_b_norm1
+/// |w|_1 + J_rw |Omega|_1), the largest wheel torque for each wheel's, 1/J_rw as a product and a factor
+/// 1 + 1e-9 that covers every rounding in which the two differ (~1e-15 relative): no square root or division.
+/// It is true only where reachable() is false, so the plant asks it first and reachable() where it is not.
+struct WheelLimitBound {
+  Mat3 J_b = Mat3::Identity();
+  double J_rw = 1, inv_J_rw = 1, Omega_max = 0;
+  double M_inv_norm = 0;  // bounds |dw/dt| per unit of torque: the largest Frobenius norm of the system inverses
+  double J_b_norm1 = 0;   // the largest column sum of |J_b|
+  bool reachable(const Vec3& w, const Vec3& Omega, const HeldInputs& u, const Vec3& b_i_next, double dt) const;
+  bool ruled_out(const Vec3& w, const Vec3& Omega, const HeldInputs& u, const Vec3& b_i_next, double dt) const;
+};
+
 class Plant {
  public:
   /// `imperfect` (friction, misaligned axes: wheel_model.hpp) switches to the general gyrostat when it needs it;
@@ -67,7 +84,7 @@ class Plant {
   Model m_;
   WheelParams wp_;
   Vec3 b_i_next_ = Vec3::Zero();
-  double M_inv_norm_ = 0;  // bounds |dw/dt| for the wheel-limit prediction (Frobenius >= 2-norm)
+  WheelLimitBound limit_;  // the wheel-limit prediction's bound
   std::unique_ptr<Integrator> integ_;
 };
 

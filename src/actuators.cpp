@@ -44,7 +44,11 @@ Vec3 speed_limit_wheel_torque(const WheelParams& p, const Vec3& tau, const Vec3&
     if (room <= 0) {
       out[k] = 0;
     } else if (dt > 0) {
-      const double most = p.J_rw * room / dt;  // reaches the limit at the end of dt
+      const double room_h = p.J_rw * room;
+      // |tau| dt below half of J_rw room: |tau| is below `most` whatever the roundings, so the test below would
+      // leave tau as it is (the division skipped: a wheel far from its limit)
+      if (std::fabs(tau[k]) * dt < 0.5 * room_h) continue;
+      const double most = room_h / dt;  // reaches the limit at the end of dt
       if (std::fabs(tau[k]) > most) out[k] = std::copysign(most, tau[k]);
     }
   }

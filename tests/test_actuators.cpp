@@ -8,8 +8,13 @@
 //    t_hat = -5e-4 N m along X, d = b x t_hat / b_avg^2 = -16.667 A m^2 along Y, and d x b = t_hat exactly
 //    (b is perpendicular to t_hat and |b| = b_avg): hand-computed.
 // 5. Per-coil saturation at 30 A m^2.
+// 6. The speed limiter's shortcut (no division for a wheel far from its limit) gives the bits of the plain
+//    formula J_rw (Omega_max - |Omega|) / dt, over random draws and at both tests' edges.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
 
 #include "adcs/actuators.hpp"
 #include "adcs/units.hpp"
@@ -94,4 +99,52 @@ TEST_CASE("the wheel drive's speed limiter reaches the limit at the end of the p
   const Vec3 back = speed_limit_wheel_torque(p, Vec3(-0.075, 0.075, 0), Om, dt);
   CHECK(back[0] == -0.075);
   CHECK(back[1] == 0.075);
+}
+
+TEST_CASE("the speed limiter's shortcut gives the plain formula's bits", "[actuators]") {
+  // The limiter as it was written before the shortcut: every outward torque compared with J_rw room / dt.
+  const auto plain = [](const WheelParams& p, const Vec3& tau, const Vec3& Omega, double dt) {
+    Vec3 out = tau;
+    for (int k = 0; k < 3; ++k) {
+      const bool outward = (tau[k] > 0 && Omega[k] >= 0) || (tau[k] < 0 && Omega[k] <= 0);
+      if (!outward) continue;
+      const double room = p.Omega_max - std::fabs(Omega[k]);
+      if (room <= 0) {
+        out[k] = 0;
+      } else if (dt > 0) {
+        const double most = p.J_rw * room / dt;
+        if (std::fabs(tau[k]) > most) out[k] = std::copysign(most, tau[k]);
+      }
+    }
+    return out;
+  };
+  std::mt19937_64 rng(20261222);
+  const auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  const auto log_u = [&](double lo, double hi) { return std::exp(u(std::log(lo), std::log(hi))); };
+  const double eps = std::numeric_limits<double>::epsilon();
+  long differ = 0, limited = 0, edge_half = 0;
+  for (int i = 0; i < 300000; ++i) {
+    WheelParams p;
+    p.J_rw = log_u(1e-4, 0.1);
+    p.Omega_max = log_u(10, 2000);
+    const double dt = log_u(1e-3, 10);
+    Vec3 Omega, tau;
+    for (int k = 0; k < 3; ++k) {
+      Omega[k] = u(-1.0, 1.0) * p.Omega_max;
+      tau[k] = (u(0, 1) < 0.5 ? -1 : 1) * log_u(1e-6, 10);
+      const double room_h = p.J_rw * (p.Omega_max - std::fabs(Omega[k]));
+      const int mode = i % 3;  // 1: |tau| at the shortcut's edge (|tau| dt = room_h / 2); 2: at `most`
+      const double j = static_cast<double>((i / 3) % 9 - 4) * eps;
+      if (mode == 1) tau[k] = std::copysign(0.5 * room_h / dt * (1 + j), tau[k]);
+      if (mode == 2) tau[k] = std::copysign(room_h / dt * (1 + j), tau[k]);
+      if (mode == 1) edge_half += std::fabs(tau[k]) * dt < 0.5 * room_h;
+    }
+    const Vec3 a = speed_limit_wheel_torque(p, tau, Omega, dt), b = plain(p, tau, Omega, dt);
+    differ += std::memcmp(a.data(), b.data(), sizeof(double) * 3) != 0;
+    limited += a != tau;
+  }
+  CHECK(differ == 0);
+  CHECK(limited > 10000);     // the limiter acts in many draws (those at `most`, and wheels near their limit)
+  CHECK(edge_half > 10000);   // and the shortcut's own test turns within the few ulps drawn at its edge
+  CHECK(edge_half < 290000);
 }

@@ -76,16 +76,15 @@ void initial_state(const Scenario& sc, double* x) {
   }
 }
 
-/// Renormalises the quaternion of x (after checking its drift) and returns the true attitude D_b_i.
-Mat3 renormalise(double* x, double t, RunMetrics& metrics, Vec4& q_out) {
+/// Renormalises the quaternion of x (after checking its drift) and returns it.
+Vec4 renormalise(double* x, double t, RunMetrics& metrics) {
   Vec4 qv(x[0], x[1], x[2], x[3]);
   const double qn = qv.norm();
   metrics.quat_norm_error(std::fabs(qn - 1));
   if (!(std::fabs(qn - 1) < 1e-6)) throw NumericalError("quaternion norm drifted to " + std::to_string(qn) + " at " + at(t));
   qv /= qn;
   for (int j = 0; j < 4; ++j) x[j] = qv[j];
-  q_out = qv;
-  return dcm_from_quat(quat_from_wxyz(qv));
+  return qv;
 }
 
 /// The modes' parameters with the B-dot gain resolved: 0 asks for the rule of bdot.hpp, k_w = 2 n (1 + sin xi_m)
@@ -291,6 +290,8 @@ RunLoop::~RunLoop() = default;
 
 bool RunLoop::sample() {
   sense();
+  attitude();
+  sun();
   return act();
 }
 
@@ -307,12 +308,20 @@ void RunLoop::sense() {
     p.copy = *p.env;
     p.env = &p.copy;
   }
-  const EnvironmentSample& env = *p.env;
   p.env_next = k < n_steps ? &r.env_stream.at(k + 1) : p.env;
-  // 2. the true attitude (the quaternion renormalised) and Sun direction (the sensors may see less): act() reads
-  // the sensors
-  p.D_b_i = renormalise(x, t, r.metrics, p.q);
-  p.s_b = (p.D_b_i * env.s_i).normalized();
+  // 2. the true attitude: the quaternion renormalised (attitude(): its DCM; sun(): the true Sun direction, which
+  // the sensors may see less of)
+  p.q = renormalise(x, t, r.metrics);
+}
+
+void RunLoop::attitude() {
+  State::Sensed& p = s_->sensed;
+  p.D_b_i = dcm_from_quat(quat_from_wxyz(p.q));
+}
+
+void RunLoop::sun() {
+  State::Sensed& p = s_->sensed;
+  p.s_b = (p.D_b_i * p.env->s_i).normalized();
 }
 
 bool RunLoop::act() {

@@ -163,11 +163,14 @@ class RunLoop {
   /// Control sample k (from 0): environment, sensors, flight software, the actuators' limits, the plant's held
   /// inputs, metrics and the output row. false at the last sample (t = duration): then finish().
   bool sample();
-  /// sample() in two parts, for a driver of several runs that does the first part of each, then the second of
-  /// each: sense() = the environment sample and the true attitude and Sun direction (a short chain of square
-  /// roots and divisions from the state, which the CPU then overlaps across the runs: a campaign group's case
-  /// -6 % of CPU); act() = the rest, with sample()'s result. The same operations as sample(), in its order.
+  /// sample() in stages, for a driver of several runs that does each stage of every run before the next stage,
+  /// so that the CPU overlaps the runs' short chains of square roots and divisions (a campaign group's case:
+  /// -10 % of CPU): sense() the environment sample and the state's quaternion renormalised (it may throw, as
+  /// sample() does); attitude() its direction cosine matrix; sun() the true Sun direction in the body (neither
+  /// throws); act() the rest, with sample()'s result. The same operations as sample(), in its order.
   void sense();
+  void attitude();
+  void sun();
   bool act();
   /// The plant from sample k to k + 1 (after sample() returned true).
   void advance();

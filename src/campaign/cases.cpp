@@ -119,8 +119,14 @@ class CaseRun {
   }
   bool running() const { return static_cast<bool>(loop_); }
   /// RunLoop::sample(); false when the case has ended (its last sample, or an error)
-  bool sample() { return sense() && act(); }
-  /// RunLoop::sense(), then act() (together sample()): false when the case has failed or ended
+  bool sample() {
+    if (!sense()) return false;
+    loop_->attitude();
+    loop_->sun();
+    return act();
+  }
+  /// RunLoop::sense() and act(), the first and last of sample()'s stages: false when the case has failed or
+  /// ended
   bool sense() {
     guard([&] { loop_->sense(); });
     return running();
@@ -224,10 +230,12 @@ void run_group(const Campaign& c, const std::vector<long>& indices, IgrfCache& i
     for (auto& r : runs) now_running += r->running();
     if (now_running != running) deliver_ended();
     running = now_running;
-    // each running case's sample in two parts: the first of each, then the second (RunLoop::sense)
+    // each running case's sample in stages, each stage of every case before the next (RunLoop::sense)
     sensed.clear();
     for (auto& r : runs)
       if (r->running() && r->sense()) sensed.push_back(r.get());
+    for (CaseRun* r : sensed) r->loop()->attitude();
+    for (CaseRun* r : sensed) r->loop()->sun();
     for (CaseRun* r : sensed)
       if (r->act()) live.push_back(r);
     if (live.empty()) break;

@@ -527,7 +527,7 @@ SUNSIM_IGRF_INLINE void IgrfModel::lanes_geodetic(std::size_t iv, const double* 
     pt[k0] = p0;
     V s_g = zero, s_h = zero, e_g = zero, e_h = zero, w_g = zero, w_h = zero;
     // the terms of order m (the derivative's e-term below the diagonal only), added in the scalar code's order
-    auto terms = [&](int m, V pk, bool below) SUNSIM_IGRF_INLINE_LAMBDA {
+    auto terms = [&](int m, const V& pk, bool below) SUNSIM_IGRF_INLINE_LAMBDA {
       const int k = k0 + m;
       pt[k] = pk;
       const Coef& cf = c[k];

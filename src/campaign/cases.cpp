@@ -271,6 +271,12 @@ void run_cases(const Campaign& c, const std::vector<long>& indices, int jobs, Ig
   std::condition_variable cv;
   std::deque<CaseResult> ready;
   std::atomic<std::size_t> next{0};
+  std::atomic<int> busy{0};  // workers running a group
+  struct BusyWhile {         // counts this worker among them while it is in scope
+    std::atomic<int>& n;
+    explicit BusyWhile(std::atomic<int>& b) : n(b) { ++n; }
+    ~BusyWhile() { --n; }
+  };
   int running = std::max(1, std::min<int>(jobs, static_cast<int>(indices.size())));
   const int n_threads = running;
   bool interrupted = false;
@@ -284,15 +290,18 @@ void run_cases(const Campaign& c, const std::vector<long>& indices, int jobs, Ig
         if (opt.stop && *opt.stop) throw Interrupted("stopped");
         const std::size_t n = indices.size(), k = next.fetch_add(1);
         if (k >= n) break;
-        // up to four cases at once (run_case_group): a worker's share of the cases left, so that the last ones
-        // still spread over the workers
-        const std::size_t share = (n - k + static_cast<std::size_t>(n_threads) - 1) / static_cast<std::size_t>(n_threads);
+        // up to four cases at once (run_case_group): a share of the cases left among the workers that are not
+        // running a group (this one included), so that the last ones still spread over the workers that can
+        // take them now (a worker in its group cannot: it would leave them to this one's next group)
+        const std::size_t idle = static_cast<std::size_t>(std::max(1, n_threads - busy.load()));
+        const std::size_t share = (n - k + idle - 1) / idle;
         std::vector<long> group{indices[k]};
         while (group.size() < std::min<std::size_t>(share, max_plant_lanes)) {
           const std::size_t j = next.fetch_add(1);
           if (j >= n) break;
           group.push_back(indices[j]);
         }
+        const BusyWhile in_group(busy);
         run_case_group(
             c, group, igrf, inner,
             [&](CaseResult&& r) {  // handed on as each case ends, so that an interruption loses none

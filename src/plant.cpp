@@ -70,13 +70,11 @@ int Plant::clamp_pattern(double t, const double* x) const {
 void Plant::hold(double t, const double* x, const HeldInputs& u, const Vec3& b_i_next) {
   if (u.dist) {
     m_.u = u;
-  } else {  // every field but the disturbances' environment, read only with them
+  } else {  // every field but the disturbances' environment, read only with them (t0 and the clamps: below)
     m_.u.tau_rw_b = u.tau_rw_b;
     m_.u.m_mtq_b = u.m_mtq_b;
     m_.u.b_i = u.b_i;
     m_.u.b_i_rate = u.b_i_rate;
-    m_.u.t0 = u.t0;
-    m_.u.clamp_mask = u.clamp_mask;
     m_.u.tau_ext_bound = u.tau_ext_bound;
     m_.u.dist = nullptr;
     m_.u.J_b = u.J_b;

@@ -5,6 +5,7 @@
 // tumble, with the wheels anywhere from rest to past their limit, and at the edge: wheels placed so that their
 // room is the bound itself times 1 -+ a few ulps.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -43,6 +44,16 @@ struct Draw {
     return in;
   }
 };
+
+/// The right-hand side of reachable()'s test for a wheel whose torque is tau (its formula, written out here):
+/// the room a wheel must have for reachable() to leave it out.
+double bound_rhs(const WheelLimitBound& b, const Vec3& w, const Vec3& Omega, const HeldInputs& in,
+                 const Vec3& b_next, double dt, double tau) {
+  const double H = (b.J_b * w + b.J_rw * Omega).norm();
+  const double wdot = 2 * b.M_inv_norm * (in.m_mtq_b.norm() * std::max(in.b_i.norm(), b_next.norm()) +
+                                          in.tau_rw_b.norm() + w.norm() * H + in.tau_ext_bound);
+  return (std::fabs(tau) / b.J_rw + wdot) * dt * 2;
+}
 }  // namespace
 
 TEST_CASE("wheel limit: the cheap bound rules a period out only where the plant's bound does") {
@@ -63,11 +74,7 @@ TEST_CASE("wheel limit: the cheap bound rules a period out only where the plant'
     reachable += r;
     // the room against the plant's bound itself
     const double room = b.Omega_max - Omega.cwiseAbs().maxCoeff();
-    const double H = (b.J_b * w + b.J_rw * Omega).norm();
-    const double wdot = 2 * b.M_inv_norm *
-                        (in.m_mtq_b.norm() * std::max(in.b_i.norm(), b_next.norm()) + in.tau_rw_b.norm() +
-                         w.norm() * H + in.tau_ext_bound);
-    const double rhs = (in.tau_rw_b.cwiseAbs().maxCoeff() / b.J_rw + wdot) * dt * 2;
+    const double rhs = bound_rhs(b, w, Omega, in, b_next, dt, in.tau_rw_b.cwiseAbs().maxCoeff());
     if (room > 100 * rhs) {
       ++far;
       far_ruled_out += o;
@@ -104,13 +111,7 @@ TEST_CASE("wheel limit: at the edge of the plant's bound the cheap one does not 
     const double dt = d.log_u(1e-3, 2.0);
     Vec3 Omega = d.v3(0.1 * b.Omega_max);
     // the right-hand side does not depend on Omega[0] but through |H|; fix the others, then solve for it twice
-    for (int pass = 0; pass < 2; ++pass) {
-      const double H = (b.J_b * w + b.J_rw * Omega).norm();
-      const double wdot = 2 * b.M_inv_norm * (in.m_mtq_b.norm() * in.b_i.norm() + in.tau_rw_b.norm() + w.norm() * H +
-                                              in.tau_ext_bound);
-      const double rhs = (std::fabs(in.tau_rw_b[0]) / b.J_rw + wdot) * dt * 2;
-      Omega[0] = b.Omega_max - rhs;
-    }
+    for (int pass = 0; pass < 2; ++pass) Omega[0] = b.Omega_max - bound_rhs(b, w, Omega, in, b_next, dt, in.tau_rw_b[0]);
     const double base = Omega[0];
     for (int k = -4; k <= 4; ++k) {
       Omega[0] = base * (1 + k * eps);

@@ -19,8 +19,8 @@ namespace adcs {
 
 constexpr int max_plant_lanes = 4;
 
-/// Lanes 0 .. n-1 (1 <= n <= max_plant_lanes, else std::invalid_argument): run l's parameters and held inputs (no disturbance torques, no
-/// wheel clamped).
+/// Lanes 0 .. n-1 (1 <= n <= max_plant_lanes, else std::invalid_argument): run l's parameters and held inputs
+/// (no disturbance torques, no wheel clamped).
 struct PlantLanes {
   int n = 0;
   const BodyParams* body[max_plant_lanes] = {};

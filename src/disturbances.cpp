@@ -1,6 +1,8 @@
 // disturbances.cpp — the sum of the disturbance torques (see disturbances.hpp).
 #include "adcs/disturbances.hpp"
 
+#include <cmath>
+
 #include "adcs/error.hpp"
 #include "adcs/gravity_gradient.hpp"
 #include "adcs/srp.hpp"
@@ -25,6 +27,87 @@ DisturbanceTorques disturbance_torques(const DisturbanceParams& p, const Mat3& J
   if (p.aero.enabled) tau.aero = aero_drag(p.faces, p.aero.cd, e.density, q_to_b * e.v_rel_i).torque_b;
   if (p.srp) tau.srp = srp_load(p.faces, q_to_b * e.s_i, e.pressure).torque_b;
   return tau;
+}
+
+namespace {
+// The scalar statements of disturbance_torque_sum, each the Eigen expression it replaces (Eigen 3.4, SSE2):
+// q* v as v + w uv + u x uv with uv = 2 u x v (Quaternion::_transformVector); a dot product or squared norm of
+// 3-vectors ((a0 + a1) + a2); a 3x3 matrix times a vector ((a0 + a1) + a2) in rows 0 and 1 and a0 + (a1 + a2) in
+// row 2 (as dynamics.cpp's scalar right-hand side); a product of scalars and a vector left to right, the scalars
+// first; sums of vectors and a face loop's accumulator (from +0) lane by lane.
+inline void rotate(const double c[4], const double* v, double* out) {
+  const double cw = c[0], cx = c[1], cy = c[2], cz = c[3];
+  double ux = cy * v[2] - cz * v[1], uy = cz * v[0] - cx * v[2], uz = cx * v[1] - cy * v[0];
+  ux += ux;
+  uy += uy;
+  uz += uz;
+  out[0] = (v[0] + cw * ux) + (cy * uz - cz * uy);
+  out[1] = (v[1] + cw * uy) + (cz * ux - cx * uz);
+  out[2] = (v[2] + cw * uz) + (cx * uy - cy * ux);
+}
+inline double dot3(const double* a, const double* b) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; }
+inline void add_cross(const double* a, const double* b, double* acc) {  // acc += a x b
+  acc[0] += a[1] * b[2] - a[2] * b[1];
+  acc[1] += a[2] * b[0] - a[0] * b[2];
+  acc[2] += a[0] * b[1] - a[1] * b[0];
+}
+}  // namespace
+
+void disturbance_torque_sum(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
+                            const DisturbanceEnvironment& e, double dt, double sum_b[3]) {
+  double gg[3] = {0, 0, 0}, rmd[3] = {0, 0, 0}, aero[3] = {0, 0, 0}, srp[3] = {0, 0, 0};
+  if (p.gravity_gradient) {  // gravity_gradient_torque(D_b_i r_i(t), J_b)
+    const double r_i[3] = {e.r_i[0] + dt * e.r_i_rate[0], e.r_i[1] + dt * e.r_i_rate[1],
+                           e.r_i[2] + dt * e.r_i_rate[2]};
+    double r_b[3];
+    rotate(c, r_i, r_b);
+    const double r = std::sqrt(dot3(r_b, r_b));
+    if (!(std::isfinite(r) && r >= 1.0)) gravity_gradient_torque(Vec3(r_b[0], r_b[1], r_b[2]), J_b);  // throws
+    const double u[3] = {r_b[0] / r, r_b[1] / r, r_b[2] / r};
+    const double Ju[3] = {(J_b(0, 0) * u[0] + J_b(0, 1) * u[1]) + J_b(0, 2) * u[2],
+                          (J_b(1, 0) * u[0] + J_b(1, 1) * u[1]) + J_b(1, 2) * u[2],
+                          J_b(2, 0) * u[0] + (J_b(2, 1) * u[1] + J_b(2, 2) * u[2])};
+    const double s = 3.0 * earth::mu / (r * r * r);
+    gg[0] = s * (u[1] * Ju[2] - u[2] * Ju[1]);
+    gg[1] = s * (u[2] * Ju[0] - u[0] * Ju[2]);
+    gg[2] = s * (u[0] * Ju[1] - u[1] * Ju[0]);
+  }
+  if (p.residual_dipole) {  // residual_dipole_torque(m_b, b_b)
+    const Vec3& m = p.rmd.m_b;
+    rmd[0] = m[1] * b_b[2] - m[2] * b_b[1];
+    rmd[1] = m[2] * b_b[0] - m[0] * b_b[2];
+    rmd[2] = m[0] * b_b[1] - m[1] * b_b[0];
+  }
+  if (p.aero.enabled) {  // aero_drag(faces, cd, density, D_b_i v_rel_i).torque_b
+    double v_b[3];
+    rotate(c, e.v_rel_i.data(), v_b);
+    const double v = std::sqrt(dot3(v_b, v_b));
+    if (v != 0) {
+      const double v_hat[3] = {v_b[0] / v, v_b[1] / v, v_b[2] / v};
+      const double q = 0.5 * e.density * p.aero.cd * v * v;
+      for (const Face& f : p.faces) {
+        const double cos_t = dot3(f.normal_b.data(), v_hat);
+        if (cos_t <= 0) continue;
+        const double s = -q * f.area * cos_t;
+        const double F[3] = {s * v_hat[0], s * v_hat[1], s * v_hat[2]};
+        add_cross(f.cp_b.data(), F, aero);
+      }
+    }
+  }
+  if (p.srp) {  // srp_load(faces, D_b_i s_i, pressure).torque_b
+    double s_b[3];
+    rotate(c, e.s_i.data(), s_b);
+    for (const Face& f : p.faces) {
+      const double* n = f.normal_b.data();
+      const double cos_t = dot3(n, s_b);
+      if (cos_t <= 0) continue;
+      const double s = -e.pressure * f.area * cos_t;
+      const double a = 1.0 - f.c_spec, b = 2.0 * (f.c_spec * cos_t + f.c_diff / 3.0);
+      const double F[3] = {s * (a * s_b[0] + b * n[0]), s * (a * s_b[1] + b * n[1]), s * (a * s_b[2] + b * n[2])};
+      add_cross(f.cp_b.data(), F, srp);
+    }
+  }
+  for (int k = 0; k < 3; ++k) sum_b[k] = ((gg[k] + rmd[k]) + aero[k]) + srp[k];
 }
 
 }  // namespace adcs

@@ -47,10 +47,11 @@ Rates body_rates(const BodyParams& p, const HeldInputs& u, double t, const doubl
 }
 }  // namespace
 
-// The right-hand side without disturbance torques (the assignment's and every run without them), written out in
-// scalars: the statements of body_rates and quat_derivative above with Eigen's operation order kept exactly, so
-// the results are the same bits (test_dynamics compares them over random states, every clamp pattern), at about
-// a third of the instructions (the Eigen version's temporaries, Rates and loops cost ~400 per call).
+// The right-hand side written out in scalars: the statements of body_rates and quat_derivative above with Eigen's
+// operation order kept exactly, so the results are the same bits (test_dynamics compares them over random states,
+// every clamp pattern, with and without disturbance torques), at about a third of the instructions (the Eigen
+// version's temporaries, Rates and loops cost ~400 per call). The disturbance torques, when any is on, come from
+// disturbance_torque_sum (disturbances.cpp), written by the same rule.
 // Eigen's order (3.4, SSE2 pairs): |q|^2 of the coefficients (x, y, z, w) as (x^2 + z^2) + (y^2 + w^2); a 3x3
 // matrix times a vector as ((a0 + a1) + a2) in rows 0 and 1 (one pair) and a0 + (a1 + a2) in row 2 (the scalar
 // tail's halving reduction); a dot product of 3-vectors ((a0 + a1) + a2); q* v as v + w uv + u x uv, uv = 2 u x v.
@@ -69,7 +70,15 @@ void gyrostat_rhs_plain(const BodyParams& p, const HeldInputs& u, double t, cons
   const double bx = (vx + cw * ux) + (cy * uz - cz * uy), by = (vy + cw * uy) + (cz * ux - cx * uz),
                bz = (vz + cw * uz) + (cx * uy - cy * ux);  // b_b = D_b_i b_i
   const double mx = u.m_mtq_b[0], my = u.m_mtq_b[1], mz = u.m_mtq_b[2];
-  const double tx = my * bz - mz * by, ty = mz * bx - mx * bz, tz = mx * by - my * bx;  // m x b_b
+  double tx = my * bz - mz * by, ty = mz * bx - mx * bz, tz = mx * by - my * bx;  // m x b_b
+  if (u.dist) {  // + the disturbance torques (body_rates' tau_mtq += disturbance_torques(...).sum())
+    const double c[4] = {cw, cx, cy, cz}, b_b[3] = {bx, by, bz};
+    double d[3];
+    disturbance_torque_sum(*u.dist, *u.J_b, c, b_b, u.dist_env, dt, d);
+    tx += d[0];
+    ty += d[1];
+    tz += d[2];
+  }
   const double wx = x[4], wy = x[5], wz = x[6];
   const Mat3& J = p.J_b;
   const double Hx = ((J(0, 0) * wx + J(0, 1) * wy) + J(0, 2) * wz) + p.J_rw * x[7];
@@ -108,8 +117,7 @@ void gyrostat_rhs_eigen(const BodyParams& p, const HeldInputs& u, double t, cons
 }
 
 void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot) {
-  if (u.dist) gyrostat_rhs_eigen(p, u, t, x, xdot);
-  else gyrostat_rhs_plain(p, u, t, x, xdot);
+  gyrostat_rhs_plain(p, u, t, x, xdot);
 }
 
 Vec3 applied_wheel_torque(const BodyParams& p, const HeldInputs& u, double t, const double* x) {

@@ -27,9 +27,15 @@ Rates body_rates(const BodyParams& p, const WheelImperfections& wi, const HeldIn
   const Quat q(x[0], x[1], x[2], x[3]);  // Eigen's (w, x, y, z) constructor
   const Vec3 w(x[4], x[5], x[6]);
   const Vec3 Omega(x[7], x[8], x[9]);
-  const Vec3 b_b = q.normalized().conjugate() * u.b_i_at(t);  // D_b_i b_i
+  const Quat q_to_b = q.normalized().conjugate();
+  const Vec3 b_b = q_to_b * u.b_i_at(t);  // D_b_i b_i
   Vec3 tau_ext = u.m_mtq_b.cross(b_b);
-  if (u.dist) tau_ext += disturbance_torques(*u.dist, *u.J_b, q.normalized(), b_b, u.dist_env, t - u.t0).sum();
+  if (u.dist) {  // disturbance_torques(*u.dist, *u.J_b, q.normalized(), b_b, u.dist_env, t - u.t0).sum()
+    const double c[4] = {q_to_b.w(), q_to_b.x(), q_to_b.y(), q_to_b.z()};
+    double d[3];
+    disturbance_torque_sum(*u.dist, *u.J_b, c, b_b.data(), u.dist_env, t - u.t0, d);
+    tau_ext += Vec3(d[0], d[1], d[2]);
+  }
   const Mat3& A = wi.axes;
   const Vec3 H = p.J_b * w + p.J_rw * (A * Omega);  // [1, Eq. 3.147]
   const Vec3 f = wheel_friction_torque(wi, Omega);  // [3]

@@ -13,13 +13,20 @@
 // 2. Each torque is zero when its switch is off, and the sum is recorded per sample (tau_dist = the parts).
 // 3. A run with the disturbances all off has identically zero torques and the default environment columns
 //    (the assignment's runs: tests/test_regression.cpp holds their old columns bit for bit).
+// 4. disturbance_torque_sum, the scalar statement the plants' right-hand sides call, gives the bits of
+//    disturbance_torques(...).sum() (the models' Eigen statements) over random bodies, faces (boxes and tilted
+//    ones), attitudes and environments, every combination of switches, lit and unlit faces, a zero relative
+//    velocity: no tolerance.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <random>
 #include <vector>
 
 #include "adcs/attitude.hpp"
 #include "adcs/config.hpp"
+#include "adcs/disturbances.hpp"
 #include "sim_util.hpp"
 #include "adcs/igrf.hpp"
 
@@ -91,4 +98,56 @@ TEST_CASE("each torque is zero when its switch is off and the sum is recorded", 
     CHECK((s.tau_gg_b + s.tau_rmd_b + s.tau_aero_b + s.tau_srp_b).cwiseAbs().maxCoeff() == 0);
     CHECK(s.sun_fraction == 1);
   }
+}
+
+TEST_CASE("the scalar disturbance sum gives the bits of the models' Eigen statements", "[disturbances]") {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const auto v3 = [&](double scale) -> Vec3 { return Vec3(n01(rng), n01(rng), n01(rng)) * scale; };
+  long differing = 0, evaluations = 0, lit = 0, moving = 0;
+  for (int body = 0; body < 200; ++body) {
+    DisturbanceParams p;
+    const int switches = body % 16;  // every combination, 12 or more bodies each
+    p.gravity_gradient = switches & 1;
+    p.residual_dipole = switches & 2;
+    p.aero.enabled = switches & 4;
+    p.srp = switches & 8;
+    p.rmd.m_b = v3(0.5);
+    p.aero.cd = 1.0 + 2.0 * u01(rng);
+    const double spec = 0.5 * u01(rng), diff = 0.5 * u01(rng);
+    p.faces = box_faces(Vec3(0.3 + u01(rng), 0.3 + u01(rng), 0.3 + u01(rng)), v3(0.05), 1.0 - spec - diff, spec, diff);
+    Face tilted = p.faces[0];  // a face off the body axes
+    tilted.normal_b = v3(1.0).normalized();
+    tilted.cp_b = v3(0.4);
+    p.faces.push_back(tilted);
+    Mat3 A;
+    for (int i = 0; i < 9; ++i) A.data()[i] = n01(rng);
+    const Mat3 J = A * A.transpose() * 50.0 + 300.0 * Mat3::Identity();
+    for (int i = 0; i < 1000; ++i) {
+      DisturbanceEnvironment e;
+      e.r_i = v3(1.0).normalized() * (6.7e6 + 1e6 * u01(rng));
+      e.r_i_rate = v3(4.3e3);
+      e.v_rel_i = i % 100 == 0 ? Vec3::Zero() : v3(4.3e3);
+      e.density = 1e-10 * u01(rng);
+      e.s_i = v3(1.0).normalized();
+      e.pressure = i % 10 == 0 ? 0.0 : 4.56e-6 * u01(rng);
+      const Quat q = Quat(n01(rng), n01(rng), n01(rng), n01(rng)).normalized();
+      const Vec3 b_b = v3(3e-5);
+      const double dt = 0.1 * u01(rng);
+      const Vec3 ref = disturbance_torques(p, J, q, b_b, e, dt).sum();
+      const Quat q_to_b = q.conjugate();
+      const double c[4] = {q_to_b.w(), q_to_b.x(), q_to_b.y(), q_to_b.z()};
+      double sum[3];
+      disturbance_torque_sum(p, J, c, b_b.data(), e, dt, sum);
+      ++evaluations;
+      if (std::memcmp(sum, ref.data(), sizeof sum) != 0) ++differing;
+      if (p.srp && e.pressure > 0) ++lit;
+      if (p.aero.enabled && e.v_rel_i.squaredNorm() > 0) ++moving;
+    }
+  }
+  INFO(differing << " of " << evaluations << " evaluations differ in at least one bit");
+  CHECK(differing == 0);
+  CHECK(lit > 50000);  // the radiation pressure and the drag were exercised, not only the switches' zeros
+  CHECK(moving > 50000);
 }

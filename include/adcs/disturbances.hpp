@@ -49,4 +49,11 @@ struct DisturbanceTorques {
 DisturbanceTorques disturbance_torques(const DisturbanceParams& p, const Mat3& J_b, const Quat& q_b_i,
                                        const Vec3& b_b, const DisturbanceEnvironment& e, double dt);
 
+/// disturbance_torques(p, J_b, q_b_i, b_b, e, dt).sum() written out in scalars, with Eigen's order of operations
+/// kept, so the same bits (test_disturbances compares them over random bodies, faces and environments) without
+/// its temporaries: the plants' right-hand sides call it four times per control period. c = (w, x, y, z) of
+/// q_b_i.conjugate() (the rotation of inertial components into body ones); sum_b in N m, body frame.
+void disturbance_torque_sum(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
+                            const DisturbanceEnvironment& e, double dt, double sum_b[3]);
+
 }  // namespace adcs

@@ -80,41 +80,69 @@ Environment::~Environment() = default;
 
 double Environment::tle_offset() const { return src_->tsince0; }
 
-void Environment::orbit_and_point(double t, EnvironmentSample& env, FieldPoint& fp) const {
-  if (src_->two_body) {
-    env.orbit = src_->two_body->at(t);
-    env.anomalies_pending = false;
-  } else {
-    const Sgp4State st = src_->sgp4->at(src_->tsince0 + t);
-    if (st.error)
-      throw NumericalError("SGP4 error " + std::to_string(st.error) + " at " + at_text(t) + " (" +
-                           std::to_string((src_->tsince0 + t) / 60.0) + " min after the TLE epoch): " +
-                           sgp4_error_message(st.error));
-    env.orbit.r_i = st.r_i;
-    env.orbit.v_i = st.v_i;
-    // the osculating anomalies (output only): complete_anomalies, at once in at(), for output rows in a run
-    env.orbit.nu = env.orbit.E = env.orbit.M = std::numeric_limits<double>::quiet_NaN();
-    env.anomalies_pending = true;
+void Environment::orbit_and_points(const double* t, std::size_t n, EnvironmentSample* out, FieldPoint* fps) const {
+  // In chunks of samples, each step for every sample of the chunk before the next: a sample is a chain of libm
+  // calls and divisions, and the samples are independent, so side by side the core overlaps their chains (each
+  // sample gets the same operations: the same bits as one at a time).
+  constexpr std::size_t chunk = 16;
+  for (std::size_t i0 = 0; i0 < n; i0 += chunk) {
+    const std::size_t m = std::min(chunk, n - i0);
+    const double* tc = t + i0;
+    EnvironmentSample* env = out + i0;
+    FieldPoint* fp = fps + i0;
+    if (src_->two_body) {
+      OrbitState orbit[chunk];
+      src_->two_body->at_many(tc, m, orbit);
+      for (std::size_t i = 0; i < m; ++i) {
+        env[i].orbit = orbit[i];
+        env[i].anomalies_pending = false;
+      }
+    } else {
+      double tsince_min[chunk];
+      Sgp4State st[chunk];
+      for (std::size_t i = 0; i < m; ++i) tsince_min[i] = (src_->tsince0 + tc[i]) / 60.0;  // Sgp4::at's minutes
+      src_->sgp4->at_many_minutes(tsince_min, m, st);
+      for (std::size_t i = 0; i < m; ++i) sgp4_sample(tc[i], st[i], env[i]);
+    }
+    JulianDate jd[chunk];
+    double gmst[chunk];
+    for (std::size_t i = 0; i < m; ++i) jd[i] = jd_add_seconds(jd0_, tc[i]);
+    for (std::size_t i = 0; i < m; ++i) gmst[i] = jd_to_gmst(jd[i]);
+    for (std::size_t i = 0; i < m; ++i) env[i].D_e_i = dcm_pef_from_teme(gmst[i]);
+    for (std::size_t i = 0; i < m; ++i) fp[i].year_dec = decimal_year(jd[i]);
+    Vec3 r_e[chunk];
+    GeodeticPoint g[chunk];
+    for (std::size_t i = 0; i < m; ++i) r_e[i] = env[i].D_e_i * env[i].orbit.r_i;
+    ecef_to_geodetic_points(r_e, m, g);
+    // The sines and cosines once for IGRF and D_n_e (those the height needed); the longitude's straight from r_e
+    // (no trigonometry, no angle).
+    for (std::size_t i = 0; i < m; ++i) {
+      fp[i].sin_lat = g[i].sin_lat;
+      fp[i].cos_lat = g[i].cos_lat;
+      const double p = g[i].p;
+      fp[i].sin_lon = p > 0 ? r_e[i].y() / p : 0.0;
+      fp[i].cos_lon = p > 0 ? r_e[i].x() / p : 1.0;
+      fp[i].h = g[i].h;
+    }
   }
-  const JulianDate jd = jd_add_seconds(jd0_, t);
-  env.D_e_i = dcm_pef_from_teme(jd_to_gmst(jd));
-  const Vec3 r_e = env.D_e_i * env.orbit.r_i;
-  // The sines and cosines once for IGRF and D_n_e (those the height needed); the longitude's straight from r_e
-  // (no trigonometry, no angle).
-  const GeodeticPoint g = ecef_to_geodetic_point(r_e);
-  fp.sin_lat = g.sin_lat;
-  fp.cos_lat = g.cos_lat;
-  const double p = g.p;
-  fp.sin_lon = p > 0 ? r_e.y() / p : 0.0;
-  fp.cos_lon = p > 0 ? r_e.x() / p : 1.0;
-  fp.h = g.h;
-  fp.year_dec = decimal_year(jd);
+}
+
+void Environment::sgp4_sample(double t, const Sgp4State& st, EnvironmentSample& env) const {
+  if (st.error)
+    throw NumericalError("SGP4 error " + std::to_string(st.error) + " at " + at_text(t) + " (" +
+                         std::to_string((src_->tsince0 + t) / 60.0) + " min after the TLE epoch): " +
+                         sgp4_error_message(st.error));
+  env.orbit.r_i = st.r_i;
+  env.orbit.v_i = st.v_i;
+  // the osculating anomalies (output only): complete_anomalies, at once in at(), for output rows in a run
+  env.orbit.nu = env.orbit.E = env.orbit.M = std::numeric_limits<double>::quiet_NaN();
+  env.anomalies_pending = true;
 }
 
 EnvironmentSample Environment::at(double t) const {
   EnvironmentSample env;
   FieldPoint fp;
-  orbit_and_point(t, env, fp);
+  orbit_and_points(&t, 1, &env, &fp);
   const Vec3 b_n_nT = igrf_.field_ned_nT(fp.year_dec, fp.sin_lat, fp.cos_lat, fp.sin_lon, fp.cos_lon, fp.h);
   complete(t, fp, b_n_nT, env);
   complete_anomalies(env);
@@ -138,8 +166,8 @@ void Environment::at_many(const double* t, std::size_t n, EnvironmentSample* out
   // The field's inputs as arrays (IgrfModel::Points), filled sample by sample.
   std::vector<double> year(n), sin_lat(n), cos_lat(n), sin_lon(n), cos_lon(n), h(n);
   std::vector<FieldPoint> fps(n);
+  orbit_and_points(t, n, out, fps.data());
   for (std::size_t i = 0; i < n; ++i) {
-    orbit_and_point(t[i], out[i], fps[i]);
     year[i] = fps[i].year_dec;
     sin_lat[i] = fps[i].sin_lat;
     cos_lat[i] = fps[i].cos_lat;

@@ -23,6 +23,7 @@
 //   1.5e-8 m (the ulp of 1e8 m) and 2.2e-16 rad, far inside the 1e-6 m / 1e-11 rad the header promises.
 #include "adcs/geodesy.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "adcs/error.hpp"
@@ -84,6 +85,62 @@ Geodetic ecef_to_geodetic(const Vec3& r_e) {
 
 GeodeticPoint ecef_to_geodetic_point(const Vec3& r_e) {
   return meridian_solution(std::hypot(r_e.x(), r_e.y()), r_e.z(), r_e);
+}
+
+void ecef_to_geodetic_points(const Vec3* r_e, std::size_t n, GeodeticPoint* out) {
+  // meridian_solution's statements, each for the n points side by side (the Newton iteration one step at a time
+  // for the points still iterating), with the same operations per point.
+  constexpr double a = wgs84::a;
+  constexpr double b = wgs84::b;
+  constexpr double c2 = a * a - b * b;
+  constexpr std::size_t most = 64;
+  if (n > most) {
+    for (std::size_t i0 = 0; i0 < n; i0 += most) ecef_to_geodetic_points(r_e + i0, std::min(most, n - i0), out + i0);
+    return;
+  }
+  double beta[most];
+  bool going[most];
+  for (std::size_t i = 0; i < n; ++i) out[i].p = std::hypot(r_e[i].x(), r_e[i].y());
+  for (std::size_t i = 0; i < n; ++i) {
+    beta[i] = std::atan2(a * r_e[i].z(), b * out[i].p);
+    going[i] = true;
+  }
+  constexpr int max_iterations = 30;
+  for (int k = 0; k < max_iterations; ++k) {
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!going[i]) continue;
+      const double p = out[i].p, z = r_e[i].z();
+      const double sb = std::sin(beta[i]), cb = std::cos(beta[i]);
+      const double f = c2 * sb * cb - a * p * sb + b * z * cb;
+      const double df = c2 * (cb * cb - sb * sb) - a * p * cb - b * z * sb;
+      if (df == 0.0) {
+        going[i] = false;
+        continue;
+      }
+      const double step = f / df;
+      beta[i] -= step;
+      if (std::abs(step) < 1e-9) {
+        going[i] = false;
+        continue;
+      }
+      if (k == max_iterations - 1) out[i] = ecef_to_geodetic_point(r_e[i]);  // throws its error
+      any = true;
+    }
+    if (!any) break;
+  }
+  double sbs[most], cbs[most];
+  for (std::size_t i = 0; i < n; ++i) {
+    sbs[i] = std::sin(beta[i]);
+    cbs[i] = std::cos(beta[i]);
+  }
+  for (std::size_t i = 0; i < n; ++i) out[i].lat = std::atan2(a * sbs[i], b * cbs[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    GeodeticPoint& g = out[i];
+    g.sin_lat = std::sin(g.lat);
+    g.cos_lat = std::cos(g.lat);
+    g.h = (g.p - a * cbs[i]) * g.cos_lat + (r_e[i].z() - b * sbs[i]) * g.sin_lat;
+  }
 }
 
 }  // namespace adcs

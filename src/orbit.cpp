@@ -14,6 +14,7 @@
 //   step falls to 1e-15 rad (the ulp of 2 pi is 8.9e-16), leaving |E - e sin E - M| at the rounding level.
 #include "adcs/orbit.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -82,6 +83,62 @@ double solve_kepler(double M_in, double e) {
   return wrap_two_pi(E);
 }
 
+void solve_kepler_many(const double* M_in, std::size_t n, double e, double* E_out) {
+  // solve_kepler's statements, each for the n anomalies side by side (the iteration one step at a time for those
+  // still iterating), with the same operations per anomaly.
+  constexpr std::size_t most = 64;
+  if (n > most) {
+    for (std::size_t i0 = 0; i0 < n; i0 += most) solve_kepler_many(M_in + i0, std::min(most, n - i0), e, E_out + i0);
+    return;
+  }
+  check_eccentricity(e, "solve_kepler");
+  double M[most], lo[most], hi[most], E[most];
+  bool going[most];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(M_in[i])) solve_kepler(M_in[i], e);  // throws its error
+    M[i] = wrap_two_pi(M_in[i]);
+  }
+  if (e == 0.0) {
+    for (std::size_t i = 0; i < n; ++i) E_out[i] = M[i];
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    lo[i] = M[i] - e;
+    hi[i] = M[i] + e;
+    E[i] = M[i] + 0.85 * e * (M[i] <= units::pi ? 1.0 : -1.0);
+    if (!(E[i] > lo[i] && E[i] < hi[i])) E[i] = 0.5 * (lo[i] + hi[i]);
+    going[i] = true;
+  }
+  constexpr int max_iterations = 100;
+  for (int k = 0; k < max_iterations; ++k) {
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!going[i]) continue;
+      const double f = E[i] - e * std::sin(E[i]) - M[i];
+      if (f == 0.0) {
+        going[i] = false;
+        continue;
+      }
+      if (f > 0.0) {
+        hi[i] = E[i];
+      } else {
+        lo[i] = E[i];
+      }
+      double E_next = E[i] - f / (1.0 - e * std::cos(E[i]));
+      if (!(E_next > lo[i] && E_next < hi[i])) E_next = 0.5 * (lo[i] + hi[i]);
+      const double step = E_next - E[i];
+      E[i] = E_next;
+      if (std::abs(step) <= 1e-15 || hi[i] - lo[i] <= 1e-15) {
+        going[i] = false;
+        continue;
+      }
+      any = true;
+    }
+    if (!any) break;
+  }
+  for (std::size_t i = 0; i < n; ++i) E_out[i] = wrap_two_pi(E[i]);
+}
+
 double true_from_eccentric(double E, double e) {
   // [2]: nu/2 and E/2 share the quadrant, so atan2 of the half-angle form gives the right one.
   return wrap_two_pi(2.0 * std::atan2(std::sqrt(1.0 + e) * std::sin(0.5 * E), std::sqrt(1.0 - e) * std::cos(0.5 * E)));
@@ -139,6 +196,30 @@ OrbitState TwoBodyOrbit::at(double t) const {
   s.r_i = D_i_pqw_ * Vec3(r * cn, r * sn, 0.0);
   s.v_i = D_i_pqw_ * Vec3(-k * sn, k * (e + cn), 0.0);
   return s;
+}
+
+void TwoBodyOrbit::at_many(const double* t, std::size_t n, OrbitState* out) const {
+  // at()'s statements, each for every sample before the next (the same operations per sample).
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(t[i])) at(t[i]);  // throws at()'s error
+    out[i].M = wrap_two_pi(M0_ + n_ * t[i]);
+  }
+  double M[64], E[64];
+  for (std::size_t i0 = 0; i0 < n; i0 += 64) {  // solve_kepler(out[i].M, e) of each
+    const std::size_t m = std::min<std::size_t>(64, n - i0);
+    for (std::size_t i = 0; i < m; ++i) M[i] = out[i0 + i].M;
+    solve_kepler_many(M, m, el_.e, E);
+    for (std::size_t i = 0; i < m; ++i) out[i0 + i].E = E[i];
+  }
+  for (std::size_t i = 0; i < n; ++i) out[i].nu = true_from_eccentric(out[i].E, el_.e);
+  const double e = el_.e, p = p_, k = k_;
+  for (std::size_t i = 0; i < n; ++i) {
+    OrbitState& s = out[i];
+    const double cn = std::cos(s.nu), sn = std::sin(s.nu);
+    const double r = p / (1.0 + e * cn);
+    s.r_i = D_i_pqw_ * Vec3(r * cn, r * sn, 0.0);
+    s.v_i = D_i_pqw_ * Vec3(-k * sn, k * (e + cn), 0.0);
+  }
 }
 
 KeplerElements kepler_from_rv(const Vec3& r_i, const Vec3& v_i, double mu) {

@@ -496,12 +496,21 @@ struct KernelOut {
   double r[3], v[3];
 };
 
-KernelOut propagate(const Record& rec, double t) {
+// propagate() in three phases (the secular and long-period part, Kepler's equation, the short-period part and
+// the orientation), each for a batch of instants before the next (propagate_many): the instants are independent
+// chains of libm calls and divisions, and side by side the core overlaps them. Each instant gets the same
+// operations as alone, so the same bits; an instant that fails in a phase keeps its error and skips the rest.
+struct Phase {  // one instant between the phases
+  double t, am, nm, ep, xincp, nodep, sinip, cosip, con41, x1mth2, x7thm1, axnl, aynl, u;
+  double eo1, tem5, sineo1, coseo1;
+};
+
+bool secular_and_long_period(const Record& rec, double t, Phase& ph, KernelOut& out) {
   constexpr double temp4 = 1.5e-12;
   const double xke = rec.xke;
-  const double vkmpersec = wgs72::radius * xke / 60.0;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  KernelOut out{0, {nan, nan, nan}, {nan, nan, nan}};
+  out = KernelOut{0, {nan, nan, nan}, {nan, nan, nan}};
+  ph.t = t;
 
   // Secular gravity and atmospheric drag.
   const double xmdf = rec.mo + rec.mdot * t;
@@ -528,14 +537,14 @@ KernelOut propagate(const Record& rec, double t) {
 
   if (m.nm <= 0.0) {
     out.error = 2;
-    return out;
+    return false;
   }
   const double am = std::pow(xke / m.nm, x2o3) * tempa * tempa;
   m.nm = xke / std::pow(am, 1.5);
   m.em = m.em - tempe;
   if (m.em >= 1.0 || m.em < -0.001 || am < 0.95) {
     out.error = 1;
-    return out;
+    return false;
   }
   if (m.em < 1.0e-6) m.em = 1.0e-6;
   m.mm = m.mm + rec.no * templ;
@@ -548,7 +557,7 @@ KernelOut propagate(const Record& rec, double t) {
   // Lunar-solar periodics.
   double ep = m.em, xincp = m.inclm, argpp = m.argpm, nodep = m.nodem, mp = m.mm;
   double sinip = std::sin(m.inclm), cosip = std::cos(m.inclm);
-  double aycof = rec.aycof, xlcof = rec.xlcof, con41 = rec.con41, x1mth2 = rec.x1mth2, x7thm1 = rec.x7thm1;
+  double aycof = rec.aycof, xlcof = rec.xlcof;
   if (rec.deep) {
     dpper(rec, t, ep, xincp, nodep, argpp, mp);
     if (xincp < 0.0) {
@@ -558,7 +567,7 @@ KernelOut propagate(const Record& rec, double t) {
     }
     if (ep < 0.0 || ep > 1.0) {
       out.error = 3;
-      return out;
+      return false;
     }
     // Long-period coefficients at the perturbed inclination.
     sinip = std::sin(xincp);
@@ -570,21 +579,47 @@ KernelOut propagate(const Record& rec, double t) {
 
   // Long-period periodics.
   const double axnl = ep * std::cos(argpp);
-  double temp = 1.0 / (am * (1.0 - ep * ep));
+  const double temp = 1.0 / (am * (1.0 - ep * ep));
   const double aynl = ep * std::sin(argpp) + temp * aycof;
   const double xl = mp + argpp + nodep + temp * xlcof * axnl;
 
-  // Kepler's equation in the equinoctial form (at most 10 Newton steps, each limited to 0.95 rad).
-  const double u = fmod_exact(xl - nodep, two_pi);
-  double eo1 = u, tem5 = 9999.9, sineo1 = 0.0, coseo1 = 0.0;
-  for (int ktr = 1; std::abs(tem5) >= 1.0e-12 && ktr <= 10; ++ktr) {
-    sineo1 = std::sin(eo1);
-    coseo1 = std::cos(eo1);
-    tem5 = 1.0 - coseo1 * axnl - sineo1 * aynl;
-    tem5 = (u - aynl * coseo1 + axnl * sineo1 - eo1) / tem5;
-    if (std::abs(tem5) >= 0.95) tem5 = tem5 > 0.0 ? 0.95 : -0.95;
-    eo1 = eo1 + tem5;
-  }
+  ph.am = am;
+  ph.nm = m.nm;
+  ph.ep = ep;
+  ph.xincp = xincp;
+  ph.nodep = nodep;
+  ph.sinip = sinip;
+  ph.cosip = cosip;
+  ph.con41 = rec.con41;
+  ph.x1mth2 = rec.x1mth2;
+  ph.x7thm1 = rec.x7thm1;
+  ph.axnl = axnl;
+  ph.aynl = aynl;
+  ph.u = fmod_exact(xl - nodep, two_pi);
+  // Kepler's equation in the equinoctial form (at most 10 Newton steps, each limited to 0.95 rad): its start.
+  ph.eo1 = ph.u;
+  ph.tem5 = 9999.9;
+  ph.sineo1 = ph.coseo1 = 0.0;
+  return true;
+}
+
+// One Newton step of Kepler's equation (the loop's body).
+inline void kepler_step(Phase& ph) {
+  ph.sineo1 = std::sin(ph.eo1);
+  ph.coseo1 = std::cos(ph.eo1);
+  double tem5 = 1.0 - ph.coseo1 * ph.axnl - ph.sineo1 * ph.aynl;
+  tem5 = (ph.u - ph.aynl * ph.coseo1 + ph.axnl * ph.sineo1 - ph.eo1) / tem5;
+  if (std::abs(tem5) >= 0.95) tem5 = tem5 > 0.0 ? 0.95 : -0.95;
+  ph.tem5 = tem5;
+  ph.eo1 = ph.eo1 + tem5;
+}
+
+void short_period(const Record& rec, const Phase& ph, KernelOut& out) {
+  const double xke = rec.xke;
+  const double vkmpersec = wgs72::radius * xke / 60.0;
+  const double am = ph.am, axnl = ph.axnl, aynl = ph.aynl, sineo1 = ph.sineo1, coseo1 = ph.coseo1;
+  const double cosip = ph.cosip, sinip = ph.sinip;
+  double con41 = ph.con41, x1mth2 = ph.x1mth2, x7thm1 = ph.x7thm1;
 
   // Short-period preliminary quantities.
   const double ecose = axnl * coseo1 + aynl * sineo1;
@@ -593,13 +628,13 @@ KernelOut propagate(const Record& rec, double t) {
   const double pl = am * (1.0 - el2);
   if (pl < 0.0) {
     out.error = 4;
-    return out;
+    return;
   }
   const double rl = am * (1.0 - ecose);
   const double rdotl = std::sqrt(am) * esine / rl;
   const double rvdotl = std::sqrt(pl) / rl;
   const double betal = std::sqrt(1.0 - el2);
-  temp = esine / (1.0 + betal);
+  double temp = esine / (1.0 + betal);
   const double sinu = am / rl * (sineo1 - aynl - axnl * temp);
   const double cosu = am / rl * (coseo1 - axnl + aynl * temp);
   double su = std::atan2(sinu, cosu);
@@ -618,10 +653,10 @@ KernelOut propagate(const Record& rec, double t) {
   }
   const double mrt = rl * (1.0 - 1.5 * temp2 * betal * con41) + 0.5 * temp1 * x1mth2 * cos2u;
   su = su - 0.25 * temp2 * x7thm1 * sin2u;
-  const double xnode = nodep + 1.5 * temp2 * cosip * sin2u;
-  const double xinc = xincp + 1.5 * temp2 * cosip * sinip * cos2u;
-  const double mvt = rdotl - m.nm * temp1 * x1mth2 * sin2u / xke;
-  const double rvdot = rvdotl + m.nm * temp1 * (x1mth2 * cos2u + 1.5 * con41) / xke;
+  const double xnode = ph.nodep + 1.5 * temp2 * cosip * sin2u;
+  const double xinc = ph.xincp + 1.5 * temp2 * cosip * sinip * cos2u;
+  const double mvt = rdotl - ph.nm * temp1 * x1mth2 * sin2u / xke;
+  const double rvdot = rvdotl + ph.nm * temp1 * (x1mth2 * cos2u + 1.5 * con41) / xke;
 
   // Orientation vectors.
   const double sinsu = std::sin(su), cossu = std::cos(su);
@@ -642,6 +677,31 @@ KernelOut propagate(const Record& rec, double t) {
   out.v[1] = (mvt * uy + rvdot * vy) * vkmpersec;
   out.v[2] = (mvt * uz + rvdot * vz) * vkmpersec;
   if (mrt < 1.0) out.error = 6;  // decayed: the state is still returned [2]
+}
+
+constexpr std::size_t propagate_batch = 16;
+
+/// propagate(rec, t[i]) into out[i], i < n <= propagate_batch.
+void propagate_many(const Record& rec, const double* t, std::size_t n, KernelOut* out) {
+  Phase ph[propagate_batch];
+  bool going[propagate_batch];
+  for (std::size_t i = 0; i < n; ++i) going[i] = secular_and_long_period(rec, t[i], ph[i], out[i]);
+  for (int ktr = 1; ktr <= 10; ++ktr) {  // the loop `for (ktr = 1; |tem5| >= 1e-12 && ktr <= 10; ++ktr)` of each
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i)
+      if (going[i] && std::abs(ph[i].tem5) >= 1.0e-12) {
+        kepler_step(ph[i]);
+        any = true;
+      }
+    if (!any) break;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (going[i]) short_period(rec, ph[i], out[i]);
+}
+
+KernelOut propagate(const Record& rec, double t) {
+  KernelOut out;
+  propagate_many(rec, &t, 1, &out);
   return out;
 }
 
@@ -808,6 +868,24 @@ Sgp4State Sgp4::at_minutes(double tsince_min) const {
   s.r_i = Vec3(k.r[0], k.r[1], k.r[2]) * units::km;
   s.v_i = Vec3(k.v[0], k.v[1], k.v[2]) * units::km;
   return s;
+}
+
+void Sgp4::at_many_minutes(const double* tsince_min, std::size_t n, Sgp4State* out) const {
+  if (init_error_ != 0 && init_error_ != 6) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = at_minutes(tsince_min[i]);
+    return;
+  }
+  KernelOut k[propagate_batch];
+  for (std::size_t i0 = 0; i0 < n; i0 += propagate_batch) {
+    const std::size_t m = std::min(propagate_batch, n - i0);
+    propagate_many(*rec_, tsince_min + i0, m, k);
+    for (std::size_t i = 0; i < m; ++i) {
+      Sgp4State& s = out[i0 + i];
+      s.error = k[i].error;
+      s.r_i = Vec3(k[i].r[0], k[i].r[1], k[i].r[2]) * units::km;
+      s.v_i = Vec3(k[i].v[0], k[i].v[1], k[i].v[2]) * units::km;
+    }
+  }
 }
 
 }  // namespace adcs

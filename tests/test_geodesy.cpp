@@ -18,6 +18,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <algorithm>
+#include <cstring>
+#include <vector>
 
 #include "adcs/geodesy.hpp"
 #include "adcs/units.hpp"
@@ -129,6 +132,35 @@ TEST_CASE("ecef_to_geodetic_point gives the bits of ecef_to_geodetic", "[geodesy
     check(radius * Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)));
   }
   for (double z : {6356752.314245, -6356752.314245, 7e6, -7e6}) check(Vec3(0, 0, z));
+  INFO(differ << " of " << n << " points differ");
+  CHECK(differ == 0);
+}
+
+TEST_CASE("ecef_to_geodetic_points gives the bits of ecef_to_geodetic_point", "[geodesy]") {
+  // The batched form (the environment's blocks) against the single point, in batches of 1 to 200 points (above
+  // 64 it splits), over directions and radii from below the surface to 1e8 m, the poles, the axis and the centre.
+  std::vector<Vec3> r;
+  for (int i = 0; i < 6000; ++i) {
+    const double u = (i + 0.5) / 6000.0, lat = std::asin(2 * u - 1), lon = 2.399963229728653 * i;  // Fibonacci
+    const double radius = 6279e3 + 1e8 * std::pow(std::fmod(0.618033988749895 * i, 1.0), 3);
+    r.push_back(radius * Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)));
+  }
+  for (double z : {6356752.314245, -6356752.314245, 7e6, -7e6, 0.0}) r.push_back(Vec3(0, 0, z));
+  long differ = 0, n = 0;
+  for (const std::size_t batch : {std::size_t{1}, std::size_t{7}, std::size_t{64}, std::size_t{200}}) {
+    std::vector<GeodeticPoint> out(r.size());
+    for (std::size_t i0 = 0; i0 < r.size(); i0 += batch)
+      ecef_to_geodetic_points(r.data() + i0, std::min(batch, r.size() - i0), out.data() + i0);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const GeodeticPoint g = ecef_to_geodetic_point(r[i]);
+      const GeodeticPoint& b = out[i];
+      ++n;
+      if (std::memcmp(&g.lat, &b.lat, sizeof(double)) || std::memcmp(&g.h, &b.h, sizeof(double)) ||
+          std::memcmp(&g.sin_lat, &b.sin_lat, sizeof(double)) || std::memcmp(&g.cos_lat, &b.cos_lat, sizeof(double)) ||
+          std::memcmp(&g.p, &b.p, sizeof(double)))
+        ++differ;
+    }
+  }
   INFO(differ << " of " << n << " points differ");
   CHECK(differ == 0);
 }

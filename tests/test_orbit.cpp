@@ -31,7 +31,9 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <limits>
 #include <sstream>
@@ -393,4 +395,58 @@ TEST_CASE("the sign of sin M is that of M <= pi from 0 to 2 pi", "[orbit]") {
   }
   INFO(differ << " of " << n << " doubles differ");
   CHECK(differ == 0);
+}
+
+TEST_CASE("solve_kepler_many and TwoBodyOrbit::at_many give the bits of solve_kepler and at", "[orbit]") {
+  // The batched forms (the environment's blocks) against the single calls: anomalies over [0, 2 pi) and outside
+  // it, every eccentricity of the convergence test, batches of 1 to 200 (above 64 they split); the orbits over
+  // a day of 0.1-s samples and a long span.
+  std::vector<double> Ms;
+  for (int k = 0; k < 3000; ++k) Ms.push_back(two_pi * k / 3000.0);
+  for (const double m : {0.0, 1e-300, 1e-12, units::pi, std::nextafter(two_pi, 0.0), -1e-17, -1.0, -100.0, 1e6})
+    Ms.push_back(m);
+  long differ = 0, n = 0;
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  for (const double e : {0.0, 0.001111, 0.5, 0.9, 0.99, 0.999999})
+    for (const std::size_t batch : {std::size_t{1}, std::size_t{13}, std::size_t{64}, std::size_t{200}}) {
+      std::vector<double> E(Ms.size());
+      for (std::size_t i0 = 0; i0 < Ms.size(); i0 += batch)
+        solve_kepler_many(Ms.data() + i0, std::min(batch, Ms.size() - i0), e, E.data() + i0);
+      for (std::size_t i = 0; i < Ms.size(); ++i, ++n)
+        if (!same(E[i], solve_kepler(Ms[i], e))) ++differ;
+    }
+  for (const double e : {0.0, 0.001111, 0.3}) {
+    KeplerElements el;
+    el.a = 1.0e7;
+    el.e = e;
+    el.i = 1.7;
+    el.raan = 0.4;
+    el.argp = 2.1;
+    el.anomaly = 5.3;
+    const TwoBodyOrbit orbit(el);
+    std::vector<double> t;
+    for (int k = 0; k < 2000; ++k) t.push_back(0.1 * k);
+    for (int k = 0; k < 500; ++k) t.push_back(86400.0 * 30 * k / 500.0 + 0.37);
+    for (const std::size_t batch : {std::size_t{1}, std::size_t{16}, std::size_t{100}}) {
+      std::vector<OrbitState> out(t.size());
+      for (std::size_t i0 = 0; i0 < t.size(); i0 += batch)
+        orbit.at_many(t.data() + i0, std::min(batch, t.size() - i0), out.data() + i0);
+      for (std::size_t i = 0; i < t.size(); ++i, ++n) {
+        const OrbitState s = orbit.at(t[i]);
+        const OrbitState& b = out[i];
+        if (!(same(s.M, b.M) && same(s.E, b.E) && same(s.nu, b.nu) && std::memcmp(s.r_i.data(), b.r_i.data(), 24) == 0 &&
+              std::memcmp(s.v_i.data(), b.v_i.data(), 24) == 0))
+          ++differ;
+      }
+    }
+    const double bad[2] = {0.0, std::nan("")};
+    OrbitState two[2];
+    CHECK_THROWS_AS(orbit.at_many(bad, 2, two), ConfigError);
+  }
+  INFO(differ << " of " << n << " differ");
+  CHECK(differ == 0);
+  const double nan_M[1] = {std::nan("")};
+  double E1[1];
+  CHECK_THROWS_AS(solve_kepler_many(nan_M, 1, 0.1, E1), ConfigError);
+  CHECK_THROWS_AS(solve_kepler_many(Ms.data(), 1, 1.0, E1), ConfigError);
 }

@@ -39,6 +39,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -241,6 +242,33 @@ TEST_CASE("at_minutes is pure: the same bits whatever the order of calls, from s
     const Sgp4State a = sat.at(600.0), b = sat.at_minutes(10.0);
     CHECK((a.r_i.array() == b.r_i.array()).all());
   }
+}
+
+TEST_CASE("at_many_minutes gives the bits of at_minutes and its errors", "[sgp4]") {
+  // The batched form (the environment's blocks: the instants' phases side by side) against one instant at a time:
+  // every case of SGP4-VER.TLE (near Earth, deep space, resonant, decaying) at its verification times and past
+  // them into its errors, in batches of 1 to 40 (above 16 they split), the error codes and every bit of r and v.
+  long differ = 0, n = 0, errors = 0;
+  for (const VerCase& c : read_cases()) {
+    const Sgp4 sat(parse_tle(c.l1, c.l2));
+    std::vector<double> ts = schedule(c);
+    for (int k = 0; k < 40; ++k) ts.push_back(c.stop + (k + 1) * std::abs(c.step) * 3.7);  // on into failures
+    for (const std::size_t batch : {std::size_t{1}, std::size_t{5}, std::size_t{16}, std::size_t{40}}) {
+      std::vector<Sgp4State> out(ts.size());
+      for (std::size_t i0 = 0; i0 < ts.size(); i0 += batch)
+        sat.at_many_minutes(ts.data() + i0, std::min(batch, ts.size() - i0), out.data() + i0);
+      for (std::size_t i = 0; i < ts.size(); ++i, ++n) {
+        const Sgp4State one = sat.at_minutes(ts[i]);
+        if (one.error) ++errors;
+        if (one.error != out[i].error || std::memcmp(one.r_i.data(), out[i].r_i.data(), 3 * sizeof(double)) ||
+            std::memcmp(one.v_i.data(), out[i].v_i.data(), 3 * sizeof(double)))
+          ++differ;
+      }
+    }
+  }
+  INFO(differ << " of " << n << " instants differ; " << errors << " of them errors");
+  CHECK(differ == 0);
+  CHECK(errors > 0);  // the failures were exercised
 }
 
 TEST_CASE("error messages, one line each", "[sgp4]") {

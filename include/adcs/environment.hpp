@@ -23,6 +23,8 @@
 
 namespace adcs {
 
+struct Sgp4State;
+
 class IgrfModel;
 
 enum class OrbitModel { two_body, sgp4 };
@@ -88,8 +90,11 @@ class Environment {
   struct FieldPoint {
     double year_dec, sin_lat, cos_lat, sin_lon, cos_lon, h;
   };
-  /// at()'s first part: the orbit, D_e_i, and the geodetic point the field needs.
-  void orbit_and_point(double t, EnvironmentSample& env, FieldPoint& fp) const;
+  /// at()'s first part for t[i] into out[i] and fps[i], i < n: the orbit, D_e_i, and the geodetic point the field
+  /// needs, each step for the samples side by side (the same bits as one at a time).
+  void orbit_and_points(const double* t, std::size_t n, EnvironmentSample* out, FieldPoint* fps) const;
+  /// An SGP4 state into the sample at t (its orbit); throws NumericalError, with t, if SGP4 failed there.
+  void sgp4_sample(double t, const Sgp4State& st, EnvironmentSample& env) const;
   /// at()'s last part, given the field b_n_nT (nT, NED) at fp: b_i, the Sun, the shadow, the density.
   void complete(double t, const FieldPoint& fp, const Vec3& b_n_nT, EnvironmentSample& env) const;
   EnvironmentSettings s_;

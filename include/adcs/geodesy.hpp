@@ -32,5 +32,7 @@ struct GeodeticPoint {
   double p = 0;                     // m, distance from the polar axis
 };
 GeodeticPoint ecef_to_geodetic_point(const Vec3& r_e);
+/// ecef_to_geodetic_point(r_e[i]) into out[i], i < n, the same bits: each step for the points side by side.
+void ecef_to_geodetic_points(const Vec3* r_e, std::size_t n, GeodeticPoint* out);
 
 }  // namespace adcs

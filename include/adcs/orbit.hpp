@@ -36,6 +36,8 @@ struct OrbitState {
 /// Solves M = E - e sin E by Newton with a safe start (converges for 0 <= e < 1, any M). Returns E in [0, 2 pi).
 /// Throws ConfigError if e is outside [0, 1) or M is not finite. The conversions below return [0, 2 pi).
 double solve_kepler(double M, double e);
+/// solve_kepler(M[i], e) into E[i], i < n, the same bits: each step for the n anomalies side by side.
+void solve_kepler_many(const double* M, std::size_t n, double e, double* E);
 double true_from_eccentric(double E, double e);
 double eccentric_from_true(double nu, double e);
 double mean_from_eccentric(double E, double e);
@@ -51,6 +53,8 @@ class TwoBodyOrbit {
   /// Validates the elements (throws ConfigError naming the element and the allowed range).
   explicit TwoBodyOrbit(const KeplerElements& el);
   OrbitState at(double t) const;  // t in s since the epoch (finite, else ConfigError)
+  /// at(t[i]) into out[i], i < n, the same bits: each step for the n samples side by side (Environment::at_many).
+  void at_many(const double* t, std::size_t n, OrbitState* out) const;
   double mean_motion() const { return n_; }  // rad/s
   double period() const;                     // s
   const KeplerElements& elements() const { return el_; }

@@ -58,6 +58,9 @@ class Sgp4 {
   /// The state tsince_min minutes after the TLE epoch [2, sgp4]. Pure (see above).
   Sgp4State at_minutes(double tsince_min) const;
   Sgp4State at(double tsince_s) const { return at_minutes(tsince_s / 60.0); }
+  /// at_minutes(tsince_min[i]) into out[i], i < n, the same bits: the instants side by side (the environment's
+  /// blocks).
+  void at_many_minutes(const double* tsince_min, std::size_t n, Sgp4State* out) const;
   int init_error() const { return init_error_; }
   const Tle& tle() const { return tle_; }
   bool deep_space() const;  // period >= 225 min: SDP4

@@ -178,10 +178,30 @@ void Environment::at_many(const double* t, std::size_t n, EnvironmentSample* out
   std::vector<Vec3> b_n_nT(n);
   igrf_.field_ned_nT_batch(n, {year.data(), sin_lat.data(), cos_lat.data(), sin_lon.data(), cos_lon.data(), h.data()},
                            b_n_nT.data());
-  for (std::size_t i = 0; i < n; ++i) complete(t[i], fps[i], b_n_nT[i], out[i]);
+  if (s_.sun_model == SunModel::fixed_at_epoch) {
+    for (std::size_t i = 0; i < n; ++i) complete(t[i], fps[i], b_n_nT[i], out[i]);
+  } else {  // the moving Sun of each sample first, side by side (as orbit_and_points' steps)
+    std::vector<Vec3> r_sun(n);
+    for (std::size_t i = 0; i < n; ++i) r_sun[i] = sun_from_earth(t[i]);
+    for (std::size_t i = 0; i < n; ++i) complete(t[i], fps[i], b_n_nT[i], out[i], &r_sun[i]);
+  }
 }
 
-void Environment::complete(double t, const FieldPoint& fp, const Vec3& b_n_nT, EnvironmentSample& env) const {
+Vec3 Environment::sun_from_earth(double t) const {
+  if (s_.sun_model == SunModel::almanac) {
+    const SunVector sv = sun_vector(jd_add_seconds(jd0_, t));
+    return sv.s_i * (sv.dist_au * au);
+  }
+  // linear between the ERFA nodes (see erfa_step)
+  const auto& nodes = src_->erfa_nodes;
+  const double u = std::max(0.0, t) / erfa_step;
+  const std::size_t k = std::min(static_cast<std::size_t>(u), nodes.size() - 2);
+  const double f = u - static_cast<double>(k);
+  return nodes[k] + f * (nodes[k + 1] - nodes[k]);
+}
+
+void Environment::complete(double t, const FieldPoint& fp, const Vec3& b_n_nT, EnvironmentSample& env,
+                           const Vec3* r_sun) const {
   const double sl = fp.sin_lat, cl = fp.cos_lat, so = fp.sin_lon, co = fp.cos_lon;
   const Mat3 D_n_e = dcm_ned_from_ecef(sl, cl, so, co);
   env.b_i = env.D_e_i.transpose() * (D_n_e.transpose() * (b_n_nT * units::nT));
@@ -193,16 +213,7 @@ void Environment::complete(double t, const FieldPoint& fp, const Vec3& b_n_nT, E
     env.sun_distance = src_->sun0.dist_au * au;
     r_sun_i = env.s_i * env.sun_distance;
   } else {
-    if (s_.sun_model == SunModel::almanac) {
-      const SunVector sv = sun_vector(jd_add_seconds(jd0_, t));
-      r_sun_i = sv.s_i * (sv.dist_au * au);
-    } else {  // linear between the ERFA nodes (see erfa_step)
-      const auto& nodes = src_->erfa_nodes;
-      const double u = std::max(0.0, t) / erfa_step;
-      const std::size_t k = std::min(static_cast<std::size_t>(u), nodes.size() - 2);
-      const double f = u - static_cast<double>(k);
-      r_sun_i = nodes[k] + f * (nodes[k + 1] - nodes[k]);
-    }
+    r_sun_i = r_sun ? *r_sun : sun_from_earth(t);
     const Vec3 d = r_sun_i - env.orbit.r_i;
     env.sun_distance = d.norm();
     env.s_i = d / env.sun_distance;

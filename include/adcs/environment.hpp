@@ -96,7 +96,11 @@ class Environment {
   /// An SGP4 state into the sample at t (its orbit); throws NumericalError, with t, if SGP4 failed there.
   void sgp4_sample(double t, const Sgp4State& st, EnvironmentSample& env) const;
   /// at()'s last part, given the field b_n_nT (nT, NED) at fp: b_i, the Sun, the shadow, the density.
-  void complete(double t, const FieldPoint& fp, const Vec3& b_n_nT, EnvironmentSample& env) const;
+  /// r_sun: the Sun's position from the Earth at t (sun_from_earth) if already computed (a moving Sun).
+  void complete(double t, const FieldPoint& fp, const Vec3& b_n_nT, EnvironmentSample& env,
+                const Vec3* r_sun = nullptr) const;
+  /// The moving Sun's position from the Earth at t, m, inertial (the almanac, or linear between the ERFA nodes).
+  Vec3 sun_from_earth(double t) const;
   EnvironmentSettings s_;
   const IgrfModel& igrf_;
   JulianDate jd0_;

@@ -53,9 +53,13 @@ inline void add_cross(const double* a, const double* b, double* acc) {  // acc +
 }
 }  // namespace
 
-void disturbance_torque_sum(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
-                            const DisturbanceEnvironment& e, double dt, double sum_b[3]) {
-  double gg[3] = {0, 0, 0}, rmd[3] = {0, 0, 0}, aero[3] = {0, 0, 0}, srp[3] = {0, 0, 0};
+void disturbance_torque_parts(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
+                              const DisturbanceEnvironment& e, double dt, DisturbanceParts& parts) {
+  double* const gg = parts.gg;
+  double* const rmd = parts.rmd;
+  double* const aero = parts.aero;
+  double* const srp = parts.srp;
+  for (int k = 0; k < 3; ++k) gg[k] = rmd[k] = aero[k] = srp[k] = 0.0;
   if (p.gravity_gradient) {  // gravity_gradient_torque(D_b_i r_i(t), J_b)
     const double r_i[3] = {e.r_i[0] + dt * e.r_i_rate[0], e.r_i[1] + dt * e.r_i_rate[1],
                            e.r_i[2] + dt * e.r_i_rate[2]};
@@ -107,7 +111,13 @@ void disturbance_torque_sum(const DisturbanceParams& p, const Mat3& J_b, const d
       add_cross(f.cp_b.data(), F, srp);
     }
   }
-  for (int k = 0; k < 3; ++k) sum_b[k] = ((gg[k] + rmd[k]) + aero[k]) + srp[k];
+}
+
+void disturbance_torque_sum(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
+                            const DisturbanceEnvironment& e, double dt, double sum_b[3]) {
+  DisturbanceParts d;
+  disturbance_torque_parts(p, J_b, c, b_b, e, dt, d);
+  for (int k = 0; k < 3; ++k) sum_b[k] = ((d.gg[k] + d.rmd[k]) + d.aero[k]) + d.srp[k];
 }
 
 }  // namespace adcs

@@ -354,7 +354,16 @@ bool RunLoop::act() {
     u.dist = &sc.disturbances;
     u.J_b = &sc.J_b;
     u.dist_env = disturbance_environment(env, *p.env_next, rate);
-    dist = disturbance_torques(sc.disturbances, sc.J_b, quat_from_wxyz(p.q), D_b_i * env.b_i, u.dist_env, 0);
+    // disturbance_torques(sc.disturbances, sc.J_b, quat_from_wxyz(p.q), D_b_i * env.b_i, u.dist_env, 0), in scalars
+    const Quat q_to_b = quat_from_wxyz(p.q).conjugate();
+    const double c[4] = {q_to_b.w(), q_to_b.x(), q_to_b.y(), q_to_b.z()};
+    const Vec3 b_b = D_b_i * env.b_i;
+    DisturbanceParts parts;
+    disturbance_torque_parts(sc.disturbances, sc.J_b, c, b_b.data(), u.dist_env, 0, parts);
+    dist.gg = Vec3(parts.gg[0], parts.gg[1], parts.gg[2]);
+    dist.rmd = Vec3(parts.rmd[0], parts.rmd[1], parts.rmd[2]);
+    dist.aero = Vec3(parts.aero[0], parts.aero[1], parts.aero[2]);
+    dist.srp = Vec3(parts.srp[0], parts.srp[1], parts.srp[2]);
     u.tau_ext_bound = dist.sum().norm();
   }
   r.plant.hold(t, x, u, b_i_next);

@@ -14,7 +14,7 @@
 // 3. A run with the disturbances all off has identically zero torques and the default environment columns
 //    (the assignment's runs: tests/test_regression.cpp holds their old columns bit for bit).
 // 4. disturbance_torque_sum, the scalar statement the plants' right-hand sides call, gives the bits of
-//    disturbance_torques(...).sum() (the models' Eigen statements) over random bodies, faces (boxes and tilted
+//    disturbance_torques(...).sum() (the models' Eigen statements), and disturbance_torque_parts those of each part, over random bodies, faces (boxes and tilted
 //    ones), attitudes and environments, every combination of switches, lit and unlit faces, a zero relative
 //    velocity: no tolerance.
 #include <catch2/catch.hpp>
@@ -100,7 +100,7 @@ TEST_CASE("each torque is zero when its switch is off and the sum is recorded", 
   }
 }
 
-TEST_CASE("the scalar disturbance sum gives the bits of the models' Eigen statements", "[disturbances]") {
+TEST_CASE("the scalar disturbance sum and parts give the bits of the models' Eigen statements", "[disturbances]") {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> n01(0.0, 1.0);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -140,8 +140,15 @@ TEST_CASE("the scalar disturbance sum gives the bits of the models' Eigen statem
       const double c[4] = {q_to_b.w(), q_to_b.x(), q_to_b.y(), q_to_b.z()};
       double sum[3];
       disturbance_torque_sum(p, J, c, b_b.data(), e, dt, sum);
+      DisturbanceParts parts;
+      disturbance_torque_parts(p, J, c, b_b.data(), e, dt, parts);
+      const DisturbanceTorques each = disturbance_torques(p, J, q, b_b, e, dt);
       ++evaluations;
-      if (std::memcmp(sum, ref.data(), sizeof sum) != 0) ++differing;
+      if (std::memcmp(sum, ref.data(), sizeof sum) != 0 || std::memcmp(parts.gg, each.gg.data(), sizeof parts.gg) ||
+          std::memcmp(parts.rmd, each.rmd.data(), sizeof parts.rmd) ||
+          std::memcmp(parts.aero, each.aero.data(), sizeof parts.aero) ||
+          std::memcmp(parts.srp, each.srp.data(), sizeof parts.srp))
+        ++differing;
       if (p.srp && e.pressure > 0) ++lit;
       if (p.aero.enabled && e.v_rel_i.squaredNorm() > 0) ++moving;
     }

@@ -55,5 +55,11 @@ DisturbanceTorques disturbance_torques(const DisturbanceParams& p, const Mat3& J
 /// q_b_i.conjugate() (the rotation of inertial components into body ones); sum_b in N m, body frame.
 void disturbance_torque_sum(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
                             const DisturbanceEnvironment& e, double dt, double sum_b[3]);
+/// The parts of the same, each with the bits of disturbance_torques(...)'s (the run's per-sample torques).
+struct DisturbanceParts {
+  double gg[3], rmd[3], aero[3], srp[3];  // N m, body frame
+};
+void disturbance_torque_parts(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
+                              const DisturbanceEnvironment& e, double dt, DisturbanceParts& parts);
 
 }  // namespace adcs

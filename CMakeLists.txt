@@ -87,8 +87,11 @@ else()
     # and the plant's period in SIMD lanes (plant_lanes.cpp, lanes/avx.cpp) is bit-identical to the scalar
     # right-hand side and RK4 (dynamics.cpp, integrator.cpp) only if none fuses one (with an FMA target,
     # -march=native)
+    # (disturbances.cpp: the disturbance torques' scalar statement in the plant's right-hand side, which must
+    # give their Eigen statement's bits)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/plant_lanes.cpp ${PROJECT_SOURCE_DIR}/src/dynamics.cpp
-                                ${PROJECT_SOURCE_DIR}/src/integrator.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+                                ${PROJECT_SOURCE_DIR}/src/integrator.cpp ${PROJECT_SOURCE_DIR}/src/disturbances.cpp
+                                PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   endif()
   # lanes/avx.cpp alone is compiled for AVX (4 lanes in a 256-bit register; no FMA: the scalar code's roundings),
   # and called only where the CPU has it (plant_lanes.cpp asks); it includes no Eigen or other inline code (and
@@ -105,7 +108,7 @@ else()
     target_precompile_headers(adcs PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <string> <vector> <sstream>)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp ${PROJECT_SOURCE_DIR}/src/plant_lanes.cpp
                                 ${PROJECT_SOURCE_DIR}/src/dynamics.cpp ${PROJECT_SOURCE_DIR}/src/integrator.cpp
-                                PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+                                ${PROJECT_SOURCE_DIR}/src/disturbances.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
   # Position-independent, so that the Python module can link this very library (SUNSIM_PREBUILT_ADCS); without
   # semantic interposition calls inside the library stay direct and inlinable as in PIE code (a campaign case:

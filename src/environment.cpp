@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -109,11 +110,11 @@ void Environment::orbit_and_points(const double* t, std::size_t n, EnvironmentSa
     for (std::size_t i = 0; i < m; ++i) jd[i] = jd_add_seconds(jd0_, tc[i]);
     for (std::size_t i = 0; i < m; ++i) gmst[i] = jd_to_gmst(jd[i]);
     for (std::size_t i = 0; i < m; ++i) env[i].D_e_i = dcm_pef_from_teme(gmst[i]);
-    for (std::size_t i = 0; i < m; ++i) fp[i].year_dec = decimal_year(jd[i]);
     Vec3 r_e[chunk];
     GeodeticPoint g[chunk];
     for (std::size_t i = 0; i < m; ++i) r_e[i] = env[i].D_e_i * env[i].orbit.r_i;
     ecef_to_geodetic_points(r_e, m, g);
+    for (std::size_t i = 0; i < m; ++i) fp[i].year_dec = decimal_year(jd[i]);  // after the point, as one at a time
     // The sines and cosines once for IGRF and D_n_e (those the height needed); the longitude's straight from r_e
     // (no trigonometry, no angle).
     for (std::size_t i = 0; i < m; ++i) {
@@ -163,6 +164,36 @@ void complete_anomalies(EnvironmentSample& s) {
 }
 
 void Environment::at_many(const double* t, std::size_t n, EnvironmentSample* out) const {
+  try {
+    at_many_pieces(t, n, out);
+  } catch (const std::exception&) {
+    // A sample failed. Side by side, a step may meet a later sample's failure before an earlier sample's
+    // failure in a later step: the samples' steps in order find the failure one at a time would (each
+    // sample's orbit and point, then the field, then the rest), and that error is the one reported.
+    at_many_in_order(t, n, out);
+    throw;  // (not reached unless the order finds none)
+  }
+}
+
+void Environment::at_many_in_order(const double* t, std::size_t n, EnvironmentSample* out) const {
+  std::vector<FieldPoint> fps(n);
+  for (std::size_t i = 0; i < n; ++i) orbit_and_points(t + i, 1, out + i, &fps[i]);
+  std::vector<double> year(n), sin_lat(n), cos_lat(n), sin_lon(n), cos_lon(n), h(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    year[i] = fps[i].year_dec;
+    sin_lat[i] = fps[i].sin_lat;
+    cos_lat[i] = fps[i].cos_lat;
+    sin_lon[i] = fps[i].sin_lon;
+    cos_lon[i] = fps[i].cos_lon;
+    h[i] = fps[i].h;
+  }
+  std::vector<Vec3> b_n_nT(n);
+  igrf_.field_ned_nT_batch(n, {year.data(), sin_lat.data(), cos_lat.data(), sin_lon.data(), cos_lon.data(), h.data()},
+                           b_n_nT.data());
+  for (std::size_t i = 0; i < n; ++i) complete(t[i], fps[i], b_n_nT[i], out[i]);
+}
+
+void Environment::at_many_pieces(const double* t, std::size_t n, EnvironmentSample* out) const {
   // In pieces of 64 samples (their scratch on the stack: a block's worth on the heap, fresh at every block,
   // cost its pages' faults): the orbits and points, the field of the piece batched (IgrfModel::Points), the rest.
   constexpr std::size_t piece = 64;

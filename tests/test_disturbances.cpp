@@ -27,6 +27,7 @@
 #include "adcs/attitude.hpp"
 #include "adcs/config.hpp"
 #include "adcs/disturbances.hpp"
+#include "adcs/error.hpp"
 #include "sim_util.hpp"
 #include "adcs/igrf.hpp"
 
@@ -149,12 +150,22 @@ TEST_CASE("the scalar disturbance sum and parts give the bits of the models' Eig
           std::memcmp(parts.aero, each.aero.data(), sizeof parts.aero) ||
           std::memcmp(parts.srp, each.srp.data(), sizeof parts.srp))
         ++differing;
-      if (p.srp && e.pressure > 0) ++lit;
-      if (p.aero.enabled && e.v_rel_i.squaredNorm() > 0) ++moving;
+      if (each.srp.squaredNorm() > 0) ++lit;  // a face lit: a torque to compare, not only the switches' zeros
+      if (each.aero.squaredNorm() > 0) ++moving;
     }
   }
   INFO(differing << " of " << evaluations << " evaluations differ in at least one bit");
   CHECK(differing == 0);
-  CHECK(lit > 50000);  // the radiation pressure and the drag were exercised, not only the switches' zeros
+  CHECK(lit > 50000);  // half the bodies have each switch on; nearly every attitude lights a face
   CHECK(moving > 50000);
+  // the gravity gradient's refusal of a position at the Earth's centre, as disturbance_torques gives it
+  DisturbanceParams p;
+  p.gravity_gradient = true;
+  DisturbanceEnvironment at_centre;
+  at_centre.r_i = Vec3::Zero();
+  const double c[4] = {1, 0, 0, 0}, b_b[3] = {0, 0, 0};
+  double sum[3];
+  CHECK_THROWS_AS(disturbance_torque_sum(p, Mat3::Identity(), c, b_b, at_centre, 0.0, sum), ConfigError);
+  CHECK_THROWS_AS(disturbance_torques(p, Mat3::Identity(), Quat::Identity(), Vec3::Zero(), at_centre, 0.0),
+                  ConfigError);
 }

@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -319,5 +320,40 @@ TEST_CASE("the interpolated stream interpolates only what a run reads and with t
       CHECK(nan_frame == partial);
       CHECK(nan_density == partial);
     }
+  }
+}
+
+TEST_CASE("at_many reports the failure the samples in order meet first", "[environment]") {
+  // Its steps run side by side for a chunk of samples, so a step may meet a later sample's failure before an
+  // earlier sample's in a later step; the error reported is the one sample after sample (Environment::at) meets.
+  // Two-body: 1e300 s at sample 2 (a finite orbit; GMST's step refuses its Julian date) before NaN at 5 (the
+  // orbit's step refuses it: side by side, met first); SGP4: NaN at 3 (NaN states without an error; GMST's step
+  // refuses it) before +inf at 9. Without the samples-in-order search the two-body case reports sample 5's.
+  const auto message = [](const auto& f) -> std::string {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  const std::vector<std::pair<const char*, std::pair<int, int>>> runs = {{"case4000", {2, 5}},
+                                                                        {"case4000_env", {3, 9}}};
+  for (const auto& [name, bad] : runs) {
+    const Scenario sc = scenario(name, {"duration_s=100"});
+    const Environment env(environment_settings(sc), igrf());
+    std::vector<double> t(40);
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = 0.1 * static_cast<double>(i);
+    const double first = name == std::string("case4000") ? 1e300 : std::numeric_limits<double>::quiet_NaN();
+    const double second = name == std::string("case4000") ? std::numeric_limits<double>::quiet_NaN()
+                                                          : std::numeric_limits<double>::infinity();
+    t[static_cast<std::size_t>(bad.first)] = first;
+    t[static_cast<std::size_t>(bad.second)] = second;
+    std::vector<EnvironmentSample> out(t.size());
+    const std::string batched = message([&] { env.at_many(t.data(), t.size(), out.data()); });
+    const std::string alone = message([&] { (void)env.at(first); });
+    INFO(name << ": at_many: " << batched << "; at(t[" << bad.first << "]): " << alone);
+    CHECK(batched != "(no error)");
+    CHECK(batched == alone);
   }
 }

@@ -20,8 +20,10 @@
 #include <cmath>
 #include <algorithm>
 #include <cstring>
+#include <string>
 #include <vector>
 
+#include "adcs/error.hpp"
 #include "adcs/geodesy.hpp"
 #include "adcs/units.hpp"
 
@@ -163,4 +165,21 @@ TEST_CASE("ecef_to_geodetic_points gives the bits of ecef_to_geodetic_point", "[
   }
   INFO(differ << " of " << n << " points differ");
   CHECK(differ == 0);
+  // a point where the iteration does not converge (NaN): the single point's error, among good points
+  std::vector<Vec3> some(r.begin(), r.begin() + 10);
+  some[6] = Vec3(std::nan(""), 1e6, 1e6);
+  std::vector<GeodeticPoint> out(some.size());
+  std::string batched, single;
+  try {
+    ecef_to_geodetic_points(some.data(), some.size(), out.data());
+  } catch (const NumericalError& e) {
+    batched = e.what();
+  }
+  try {
+    ecef_to_geodetic_point(some[6]);
+  } catch (const NumericalError& e) {
+    single = e.what();
+  }
+  CHECK(!batched.empty());
+  CHECK(batched == single);
 }

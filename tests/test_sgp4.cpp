@@ -39,6 +39,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <cstdio>
 #include <fstream>
@@ -269,6 +270,37 @@ TEST_CASE("at_many_minutes gives the bits of at_minutes and its errors", "[sgp4]
   INFO(differ << " of " << n << " instants differ; " << errors << " of them errors");
   CHECK(differ == 0);
   CHECK(errors > 0);  // the failures were exercised
+}
+
+TEST_CASE("at_minutes keeps the bits of the propagator before its phases", "[sgp4]") {
+  // A regression anchor: propagate() now runs in phases (propagate_many, also for one instant), so the batched
+  // test above compares the new code with itself. This holds it to the one-piece propagator it replaced
+  // (fc2efc2): FNV-1a 64 of the error code and every bit of r and v, every case of SGP4-VER.TLE at -1490 to
+  // 5960 min in steps of 37.25 (6 633 states, 760 of them errors), the value fc2efc2's code gives. The
+  // verification test's 2e-7 km could not see a change in the last bits.
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  const auto mix = [&h](const void* p, std::size_t k) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < k; ++i) {
+      h ^= b[i];
+      h *= 0x100000001b3ULL;
+    }
+  };
+  long n = 0, errors = 0;
+  for (const VerCase& c : read_cases()) {
+    const Sgp4 sat(parse_tle(c.l1, c.l2));
+    for (int k = -40; k <= 160; ++k) {
+      const Sgp4State s = sat.at_minutes(k * 37.25);
+      mix(&s.error, sizeof s.error);
+      mix(s.r_i.data(), 3 * sizeof(double));
+      mix(s.v_i.data(), 3 * sizeof(double));
+      ++n;
+      errors += s.error != 0;
+    }
+  }
+  CHECK(n == 6633);
+  CHECK(errors == 760);
+  CHECK(h == 0x4526322d78dec2c8ULL);
 }
 
 TEST_CASE("error messages, one line each", "[sgp4]") {

@@ -93,6 +93,10 @@ class Environment {
   /// at()'s first part for t[i] into out[i] and fps[i], i < n: the orbit, D_e_i, and the geodetic point the field
   /// needs, each step for the samples side by side (the same bits as one at a time).
   void orbit_and_points(const double* t, std::size_t n, EnvironmentSample* out, FieldPoint* fps) const;
+  /// at_many's two ways: in pieces, each step side by side (the computation), and sample after sample (where
+  /// a sample failed: the error the samples in order meet first).
+  void at_many_pieces(const double* t, std::size_t n, EnvironmentSample* out) const;
+  void at_many_in_order(const double* t, std::size_t n, EnvironmentSample* out) const;
   /// An SGP4 state into the sample at t (its orbit); throws NumericalError, with t, if SGP4 failed there.
   void sgp4_sample(double t, const Sgp4State& st, EnvironmentSample& env) const;
   /// at()'s last part, given the field b_n_nT (nT, NED) at fp: b_i, the Sun, the shadow, the density.

@@ -178,42 +178,42 @@ void Environment::at_many(const double* t, std::size_t n, EnvironmentSample* out
 void Environment::at_many_in_order(const double* t, std::size_t n, EnvironmentSample* out) const {
   std::vector<FieldPoint> fps(n);
   for (std::size_t i = 0; i < n; ++i) orbit_and_points(t + i, 1, out + i, &fps[i]);
-  std::vector<double> year(n), sin_lat(n), cos_lat(n), sin_lon(n), cos_lon(n), h(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    year[i] = fps[i].year_dec;
-    sin_lat[i] = fps[i].sin_lat;
-    cos_lat[i] = fps[i].cos_lat;
-    sin_lon[i] = fps[i].sin_lon;
-    cos_lon[i] = fps[i].cos_lon;
-    h[i] = fps[i].h;
-  }
   std::vector<Vec3> b_n_nT(n);
-  igrf_.field_ned_nT_batch(n, {year.data(), sin_lat.data(), cos_lat.data(), sin_lon.data(), cos_lon.data(), h.data()},
-                           b_n_nT.data());
+  field_at(fps.data(), n, b_n_nT.data());
   for (std::size_t i = 0; i < n; ++i) complete(t[i], fps[i], b_n_nT[i], out[i]);
+}
+
+void Environment::field_at(const FieldPoint* fps, std::size_t n, Vec3* b_n_nT) const {
+  // The points' inputs as arrays (IgrfModel::Points), 64 at a time on the stack; the field batched.
+  constexpr std::size_t piece = 64;
+  for (std::size_t i0 = 0; i0 < n; i0 += piece) {
+    const std::size_t m = std::min(piece, n - i0);
+    double year[piece], sin_lat[piece], cos_lat[piece], sin_lon[piece], cos_lon[piece], h[piece];
+    for (std::size_t i = 0; i < m; ++i) {
+      const FieldPoint& fp = fps[i0 + i];
+      year[i] = fp.year_dec;
+      sin_lat[i] = fp.sin_lat;
+      cos_lat[i] = fp.cos_lat;
+      sin_lon[i] = fp.sin_lon;
+      cos_lon[i] = fp.cos_lon;
+      h[i] = fp.h;
+    }
+    igrf_.field_ned_nT_batch(m, {year, sin_lat, cos_lat, sin_lon, cos_lon, h}, b_n_nT + i0);
+  }
 }
 
 void Environment::at_many_pieces(const double* t, std::size_t n, EnvironmentSample* out) const {
   // In pieces of 64 samples (their scratch on the stack: a block's worth on the heap, fresh at every block,
-  // cost its pages' faults): the orbits and points, the field of the piece batched (IgrfModel::Points), the rest.
+  // cost its pages' faults): the orbits and points, the field of the piece batched (field_at), the rest.
   constexpr std::size_t piece = 64;
   for (std::size_t i0 = 0; i0 < n; i0 += piece) {
     const std::size_t m = std::min(piece, n - i0);
     const double* tp = t + i0;
     EnvironmentSample* o = out + i0;
-    double year[piece], sin_lat[piece], cos_lat[piece], sin_lon[piece], cos_lon[piece], h[piece];
     FieldPoint fps[piece];
     orbit_and_points(tp, m, o, fps);
-    for (std::size_t i = 0; i < m; ++i) {
-      year[i] = fps[i].year_dec;
-      sin_lat[i] = fps[i].sin_lat;
-      cos_lat[i] = fps[i].cos_lat;
-      sin_lon[i] = fps[i].sin_lon;
-      cos_lon[i] = fps[i].cos_lon;
-      h[i] = fps[i].h;
-    }
     Vec3 b_n_nT[piece];
-    igrf_.field_ned_nT_batch(m, {year, sin_lat, cos_lat, sin_lon, cos_lon, h}, b_n_nT);
+    field_at(fps, m, b_n_nT);
     if (s_.sun_model == SunModel::fixed_at_epoch) {
       for (std::size_t i = 0; i < m; ++i) complete(tp[i], fps[i], b_n_nT[i], o[i]);
     } else {  // the moving Sun of each sample first, side by side (as orbit_and_points' steps)

@@ -15,6 +15,7 @@
 //    The same with every disturbance torque on (100 000 states): the plants' path for the environment's runs.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <random>
 
@@ -174,48 +175,17 @@ TEST_CASE("the attitude part of the right-hand side is the quaternion kinematics
   for (int k = 0; k < 4; ++k) CHECK(xd[k] == Approx(fd[k]).margin(1e-10));  // O(h^2 |w|^3) ~ 1e-11
 }
 
-TEST_CASE("the scalar right-hand side gives the bits of its Eigen statement", "[dynamics]") {
-  std::mt19937_64 rng(42);
+namespace {
+/// gyrostat_rhs against gyrostat_rhs_eigen over `bodies` random inertias of 1000 random states and inputs each,
+/// every clamp pattern (with `dist`, every disturbance torque's environment random too): the states whose
+/// right-hand sides differ in at least one bit, of `states`.
+long rhs_differing(std::uint64_t seed, int bodies, const DisturbanceParams* dist, long& states) {
+  std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
   const auto v3 = [&](double scale) -> Vec3 { return Vec3(n01(rng), n01(rng), n01(rng)) * scale; };
-  long differing = 0, states = 0;
-  for (int body = 0; body < 200; ++body) {
-    Mat3 A;
-    for (int i = 0; i < 9; ++i) A.data()[i] = n01(rng);
-    const BodyParams p(A * A.transpose() * 50.0 + 300.0 * Mat3::Identity(), 0.01 + 0.01 * std::fabs(n01(rng)));
-    for (int i = 0; i < 1000; ++i) {
-      HeldInputs u;
-      u.tau_rw_b = v3(0.05);
-      u.m_mtq_b = v3(20.0);
-      u.b_i = v3(3e-5);
-      u.b_i_rate = v3(5e-8);
-      u.t0 = 1e4 * std::fabs(n01(rng));
-      u.clamp_mask = i % 8;
-      double x[10];
-      for (double& xi : x) xi = n01(rng);
-      for (int k = 7; k < 10; ++k) x[k] *= 500.0;
-      const double t = u.t0 + 0.1 * std::fabs(n01(rng));
-      double fast[10], ref[10];
-      gyrostat_rhs(p, u, t, x, fast);
-      gyrostat_rhs_eigen(p, u, t, x, ref);
-      ++states;
-      if (std::memcmp(fast, ref, sizeof fast) != 0) ++differing;
-    }
-  }
-  INFO(differing << " of " << states << " states differ in at least one bit");
-  CHECK(differing == 0);
-}
-
-TEST_CASE("the scalar right-hand side with disturbance torques gives the bits of its Eigen statement", "[dynamics]") {
-  std::mt19937_64 rng(43);
-  std::normal_distribution<double> n01(0.0, 1.0);
-  const auto v3 = [&](double scale) -> Vec3 { return Vec3(n01(rng), n01(rng), n01(rng)) * scale; };
-  DisturbanceParams dist;  // every torque on
-  dist.gravity_gradient = dist.residual_dipole = dist.srp = dist.aero.enabled = true;
-  dist.rmd.m_b = Vec3(0.02, -0.01, 0.03);
-  dist.faces = box_faces(Vec3(0.6, 0.8, 1.0), Vec3(0.02, -0.01, 0.05), 0.6, 0.3, 0.1);
-  long differing = 0, states = 0;
-  for (int body = 0; body < 100; ++body) {
+  long differing = 0;
+  states = 0;
+  for (int body = 0; body < bodies; ++body) {
     Mat3 A;
     for (int i = 0; i < 9; ++i) A.data()[i] = n01(rng);
     const Mat3 J = A * A.transpose() * 50.0 + 300.0 * Mat3::Identity();
@@ -228,14 +198,16 @@ TEST_CASE("the scalar right-hand side with disturbance torques gives the bits of
       u.b_i_rate = v3(5e-8);
       u.t0 = 1e4 * std::fabs(n01(rng));
       u.clamp_mask = i % 8;
-      u.dist = &dist;
-      u.J_b = &J;
-      u.dist_env.r_i = v3(1.0).normalized() * 7.0e6;
-      u.dist_env.r_i_rate = v3(4.3e3);
-      u.dist_env.v_rel_i = v3(4.3e3);
-      u.dist_env.density = 1e-11;
-      u.dist_env.s_i = v3(1.0).normalized();
-      u.dist_env.pressure = 4.56e-6;
+      if (dist) {
+        u.dist = dist;
+        u.J_b = &J;
+        u.dist_env.r_i = v3(1.0).normalized() * 7.0e6;
+        u.dist_env.r_i_rate = v3(4.3e3);
+        u.dist_env.v_rel_i = v3(4.3e3);
+        u.dist_env.density = 1e-11;
+        u.dist_env.s_i = v3(1.0).normalized();
+        u.dist_env.pressure = 4.56e-6;
+      }
       double x[10];
       for (double& xi : x) xi = n01(rng);
       for (int k = 7; k < 10; ++k) x[k] *= 500.0;
@@ -247,6 +219,24 @@ TEST_CASE("the scalar right-hand side with disturbance torques gives the bits of
       if (std::memcmp(fast, ref, sizeof fast) != 0) ++differing;
     }
   }
+  return differing;
+}
+}  // namespace
+
+TEST_CASE("the scalar right-hand side gives the bits of its Eigen statement", "[dynamics]") {
+  long states = 0;
+  const long differing = rhs_differing(42, 200, nullptr, states);
+  INFO(differing << " of " << states << " states differ in at least one bit");
+  CHECK(differing == 0);
+}
+
+TEST_CASE("the scalar right-hand side with disturbance torques gives the bits of its Eigen statement", "[dynamics]") {
+  DisturbanceParams dist;  // every torque on
+  dist.gravity_gradient = dist.residual_dipole = dist.srp = dist.aero.enabled = true;
+  dist.rmd.m_b = Vec3(0.02, -0.01, 0.03);
+  dist.faces = box_faces(Vec3(0.6, 0.8, 1.0), Vec3(0.02, -0.01, 0.05), 0.6, 0.3, 0.1);
+  long states = 0;
+  const long differing = rhs_differing(43, 100, &dist, states);
   INFO(differing << " of " << states << " states differ in at least one bit");
   CHECK(differing == 0);
 }

@@ -97,6 +97,8 @@ class Environment {
   /// a sample failed: the error the samples in order meet first).
   void at_many_pieces(const double* t, std::size_t n, EnvironmentSample* out) const;
   void at_many_in_order(const double* t, std::size_t n, EnvironmentSample* out) const;
+  /// The field (nT, NED) at the points fps[i], i < n, batched (IgrfModel::field_ned_nT_batch).
+  void field_at(const FieldPoint* fps, std::size_t n, Vec3* b_n_nT) const;
   /// An SGP4 state into the sample at t (its orbit); throws NumericalError, with t, if SGP4 failed there.
   void sgp4_sample(double t, const Sgp4State& st, EnvironmentSample& env) const;
   /// at()'s last part, given the field b_n_nT (nT, NED) at fp: b_i, the Sun, the shadow, the density.

@@ -1,6 +1,6 @@
 """Ctrl-C interrupts a run cleanly.
 
-1. A 24-h run in a child Python process, sent SIGINT after 1.5 s, ends with KeyboardInterrupt within 2 s of the
+1. A 30-day run in a child Python process, sent SIGINT after 1.5 s, ends with KeyboardInterrupt within 2 s of the
    signal (the run polls the signal every progress interval, ~0.5 % of the run); the folder it ran in is left
    empty (sunsim.run writes no file).
 2. The same with a Python controller (the signal is checked at each call).
@@ -21,7 +21,8 @@ import sunsim
 CHILD = r"""
 import signal, sys, sunsim
 signal.signal(signal.SIGINT, signal.default_int_handler)  # as sigint_default (conftest.py), in the child
-cfg = sunsim.load_config(sys.argv[1], {"duration_s": 86400 * 3})
+# 30 days (well over the 1.5 s before the signal however fast the run: 3 days once took 1.3 s), rows every minute
+cfg = sunsim.load_config(sys.argv[1], {"duration_s": 86400 * 30, "output_interval_s": 60})
 ctrl = None
 if sys.argv[2] == "py":
     class C(sunsim.Controller):

@@ -295,6 +295,12 @@ bool RunLoop::sample() {
   return act();
 }
 
+namespace {
+/// How many samples ahead the loop asks the stream to prefetch (EnvironmentStream::prefetch): a step takes
+/// longer than a read from memory; 1, 2 and 8 ran within this machine's noise of 4 (a campaign group's cases).
+constexpr long prefetch_ahead = 4;
+}  // namespace
+
 void RunLoop::sense() {
   State& r = *s_;
   State::Sensed& p = r.sensed;
@@ -309,6 +315,7 @@ void RunLoop::sense() {
     p.env = &p.copy;
   }
   p.env_next = k < n_steps ? &r.env_stream.at(k + 1) : p.env;
+  r.env_stream.prefetch(k + prefetch_ahead);
   // 2. the true attitude: the quaternion renormalised (attitude(): its DCM; sun(): the true Sun direction, which
   // the sensors may see less of)
   p.q = renormalise(x, t, r.metrics);

@@ -162,6 +162,18 @@ class EnvironmentStream {
   const EnvironmentSample& at(long k) {
     return k < cur_end_ ? cur_[static_cast<std::size_t>(k - cur_start_)] : next_block_at(k);
   }
+  /// A hint to the CPU to bring sample k into its cache if the block at hand holds it (no effect on any value):
+  /// the run loop asks for a sample a few steps ahead of the one it reads. A block is written by the
+  /// environment's thread (or, inline, long before its samples are read) and read one sample a step, which the
+  /// hardware's prefetchers did not foresee: the reads of the next sample's field waited on memory (24-h case4000:
+  /// two thirds of RunLoop::act's time in `perf record`; a campaign group's case, 15 % of its time).
+  /// (On x86-64 an instruction of its own: GCC 12 drops a __builtin_prefetch behind this function's test.)
+  void prefetch(long k) const {
+    if (k >= cur_end_) return;
+    const char* p = reinterpret_cast<const char*>(cur_.data() + (k - cur_start_));
+    for (std::size_t off = 0; off < sizeof(EnvironmentSample); off += 64) prefetch_line(p + off);
+    prefetch_line(p + sizeof(EnvironmentSample) - 1);
+  }
   /// Whether at(k) would return from the block at hand, leaving the references it gave valid.
   bool holds(long k) const { return k >= cur_start_ && k < cur_end_; }
 
@@ -171,6 +183,15 @@ class EnvironmentStream {
   const EnvironmentSample& next_block_at(long k);  // at() past the block at hand
   void launch_ahead();  // keeps blocks_ahead blocks in flight (ahead_)
   void interpolate(long k0, long k1, std::vector<EnvironmentSample>& out) const;  // [k0, k1), every_ > 1
+  static void prefetch_line(const char* p) {
+#if defined(__GNUC__) && defined(__x86_64__)
+    asm volatile("prefetcht0 %0" : : "m"(*p));
+#elif defined(__GNUC__)
+    __builtin_prefetch(p);
+#else
+    (void)p;
+#endif
+  }
   static void lagrange_weights(double x, double* w);                  // at x for the nodes 0 .. nodes - 1
   const Environment& env_;
   double dt_;

@@ -114,7 +114,9 @@ void Environment::orbit_and_points(const double* t, std::size_t n, EnvironmentSa
     GeodeticPoint g[chunk];
     for (std::size_t i = 0; i < m; ++i) r_e[i] = env[i].D_e_i * env[i].orbit.r_i;
     ecef_to_geodetic_points(r_e, m, g);
-    for (std::size_t i = 0; i < m; ++i) fp[i].year_dec = decimal_year(jd[i]);  // after the point, as one at a time
+    double year_dec[chunk];
+    decimal_years(jd, m, year_dec);  // after the point, as one at a time
+    for (std::size_t i = 0; i < m; ++i) fp[i].year_dec = year_dec[i];
     // The sines and cosines once for IGRF and D_n_e (those the height needed); the longitude's straight from r_e
     // (no trigonometry, no angle).
     for (std::size_t i = 0; i < m; ++i) {

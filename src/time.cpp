@@ -15,6 +15,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "adcs/error.hpp"
@@ -155,6 +156,25 @@ double decimal_year(const JulianDate& jd_in) {
   const double jan1 = static_cast<double>(julian_day_number(year, 1, 1)) - 0.5;
   const double days_in_year = is_leap_year(year) ? 366.0 : 365.0;
   return year + ((jd.day - jan1) + jd.frac) / days_in_year;
+}
+
+void decimal_years(const JulianDate* jd_in, std::size_t n, double* out) {
+  // decimal_year's operations; its year, Jan 1 and length of year depend on the normalised day alone
+  double day_at_hand = std::numeric_limits<double>::quiet_NaN();  // (never equal: the first date computes them)
+  int year = 0;
+  double jan1 = 0, days_in_year = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    check_finite(jd_in[i], "decimal_year");
+    const JulianDate jd = normalise(jd_in[i].day, jd_in[i].frac);
+    if (!(jd.day == day_at_hand)) {
+      int month = 0, day = 0;
+      calendar_from_day_number(static_cast<long long>(jd.day + 0.5), year, month, day);
+      jan1 = static_cast<double>(julian_day_number(year, 1, 1)) - 0.5;
+      days_in_year = is_leap_year(year) ? 366.0 : 365.0;
+      day_at_hand = jd.day;
+    }
+    out[i] = year + ((jd.day - jan1) + jd.frac) / days_in_year;
+  }
 }
 
 double decimal_year(const UtcCalendar& utc) { return decimal_year(utc_to_jd(utc)); }

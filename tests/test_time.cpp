@@ -29,8 +29,11 @@
 //       2020-12-31 12:00 = 2020 + 365.5/366 = 2020.99863387978142; 2024-03-01 0h = 2024 + 60/366 = 2024.16393442622951.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
+#include <vector>
 
 #include "adcs/error.hpp"
 #include "adcs/time.hpp"
@@ -170,6 +173,52 @@ TEST_CASE("decimal_year counts the elapsed fraction of the year, leap years incl
   CHECK(std::abs(decimal_year(cal(2024, 3, 1)) - 2024.16393442622951) <= 1e-12);        // [H] leap, after Feb 29
   CHECK(decimal_year(cal(2021, 12, 31, 23, 59, 59.999)) < 2022.0);
   CHECK(std::abs(decimal_year(utc_to_jd(cal(2022, 6, 4, 11))) - decimal_year(cal(2022, 6, 4, 11))) <= 1e-12);
+}
+
+TEST_CASE("decimal_years is decimal_year bit for bit and throws as it does", "[time]") {
+  // Runs of dates as the environment's samples have them (0.1 s to 2 days apart, across midnights, year ends
+  // and leap days), in batches of 1 to 97, and dates given unnormalised (frac outside [0, 1)).
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  long compared = 0, differing = 0;
+  const double steps[] = {0.1, 1.0, 3599.9, 86399.95, 172800.0};
+  const JulianDate starts[] = {utc_to_jd(cal(2021, 12, 31, 23, 59, 30)), utc_to_jd(cal(2024, 2, 28, 23, 59)),
+                               utc_to_jd(cal(2022, 6, 4, 11)), utc_to_jd(cal(1999, 12, 30))};
+  for (const JulianDate& j0 : starts)
+    for (double step : steps)
+      for (std::size_t batch : {std::size_t{1}, std::size_t{2}, std::size_t{16}, std::size_t{97}}) {
+        std::vector<JulianDate> jd;
+        for (int i = 0; i < 600; ++i) jd.push_back(jd_add_seconds(j0, i * step));
+        for (int i = 0; i < 600; i += 7) jd[static_cast<std::size_t>(i)].frac += (i % 2 ? 1.5 : -0.75);  // unnormalised
+        std::vector<double> out(jd.size());
+        for (std::size_t i = 0; i < jd.size(); i += batch)
+          decimal_years(jd.data() + i, std::min(batch, jd.size() - i), out.data() + i);
+        for (std::size_t i = 0; i < jd.size(); ++i, ++compared)
+          if (!same(out[i], decimal_year(jd[i]))) ++differing;
+      }
+  CHECK(compared == 4 * 5 * 4 * 600);
+  CHECK(differing == 0);
+  // the first date that fails, with decimal_year's message; nothing is written past it
+  JulianDate bad[3] = {utc_to_jd(cal(2022, 1, 1)), utc_to_jd(cal(2022, 1, 1)), utc_to_jd(cal(2022, 1, 1))};
+  bad[1].frac = std::nan("");
+  bad[2].day = INFINITY;
+  double out[3] = {0, -1, -1};
+  std::string message;
+  try {
+    decimal_years(bad, 3, out);
+  } catch (const ConfigError& e) {
+    message = e.what();
+  }
+  std::string expected;
+  try {
+    (void)decimal_year(bad[1]);
+  } catch (const ConfigError& e) {
+    expected = e.what();
+  }
+  CHECK(!message.empty());
+  CHECK(message == expected);
+  CHECK(out[0] == 2022.0);
+  CHECK(out[1] == -1);
+  CHECK(out[2] == -1);
 }
 
 TEST_CASE("jd_to_gmst is the appendix polynomial", "[time]") {

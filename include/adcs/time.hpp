@@ -13,6 +13,7 @@
 //   * Decimal year (what IGRF wants): year + (seconds elapsed since Jan 1 00:00 UTC of that year) /
 //     (seconds in that year: 365 or 366 days, Gregorian leap rule).
 #pragma once
+#include <cstddef>
 #include <string>
 
 namespace adcs {
@@ -41,6 +42,10 @@ JulianDate jd_add_seconds(const JulianDate& jd, double seconds);
 /// Decimal year of a UTC instant (convention above).
 double decimal_year(const UtcCalendar& utc);
 double decimal_year(const JulianDate& jd);
+/// out[i] = decimal_year(jd[i]) for i < n, bit for bit, throwing as it does for the first jd that fails: the
+/// calendar year (integer divisions) is computed once per day of the dates, not per date (the environment's
+/// samples, many a day).
+void decimal_years(const JulianDate* jd, std::size_t n, double* out);
 /// Greenwich mean sidereal time [rad, 0 <= gmst < 2 pi], exactly the assignment's appendix [2] ([1, Eq. 3-47]),
 /// with t = (JD_UT1 - 2451545.0) / 36525 computed from the two parts of the date.
 double jd_to_gmst(const JulianDate& jd_ut1);

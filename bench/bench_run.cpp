@@ -20,7 +20,17 @@
 //   case_group_cpu_s  per case, the shipped campaign's first four cases (campaign_acq4000.json, 24 h: case4000
 //                 dispersed, environment_interval_s 5) as its worker runs them, one group of four
 //                 (run_case_group: the plants' RK4 steps in SIMD lanes); group_x = it / case_interp_cpu_s
+//   main_cpu_s, env_cpu_s, csv_cpu_s, all_cpu_s  the CPU time of the in-process 24-h run with its CSV by thread:
+//                 the main thread's (the loop: sensors, flight software, RK4), the environment's blocks (the
+//                 run without output less its main thread) and the CSV's (what the CSV adds), all threads'
+//   floor_s       max(main_cpu_s, all_cpu_s / cores): no schedule of these threads' work on this machine's cores
+//                 finishes sooner; wall_over_floor = the in-process run's wall time (total_s) / floor_s
+//   pace_gadd_s   the machine's pace before and after (pace_gadd_s_end): a chain of 3e8 dependent double
+//                 additions, in billions a second (one per add latency: proportional to the core's clock).
+//                 This shared machine's speed moves by up to 1.6x with its neighbours' load (not in the load
+//                 average): the times above scale with it
 // Every figure is the median of N repeats (default 5). Usage: bench_run [repeats=5] [duration_s=86400]
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -30,6 +40,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "adcs/campaign.hpp"
@@ -45,6 +56,7 @@ using namespace adcs;
 using clk = std::chrono::steady_clock;
 
 namespace {
+volatile double g_pace_sink = 0;  // keeps the pace loop
 double seconds_since(clk::time_point t0) { return std::chrono::duration<double>(clk::now() - t0).count(); }
 struct Drop final : SampleSink {
   void on_sample(const Sample&) override {}
@@ -53,6 +65,25 @@ double thread_cpu_s() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+/// CPU seconds of every thread of this process so far (user + system).
+double process_cpu_s() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  const auto sec = [](const timeval& tv) { return static_cast<double>(tv.tv_sec) + 1e-6 * static_cast<double>(tv.tv_usec); };
+  return sec(ru.ru_utime) + sec(ru.ru_stime);
+}
+/// Billions of dependent double additions a second (the compiler keeps them in order: no fast-math).
+double pace_gadd_s() {
+  volatile double one = 1e-9;
+  const double d = one;
+  const long n = 300000000;
+  double acc = 0;
+  const auto t0 = clk::now();
+  for (long i = 0; i < n; ++i) acc += d;
+  const double s = seconds_since(t0);
+  g_pace_sink = acc;
+  return static_cast<double>(n) / s * 1e-9;
 }
 /// The first progress report is made at the first control step (k = 0).
 struct FirstStep {
@@ -106,7 +137,9 @@ int main(int argc, char** argv) {
   const std::string dir = ::mkdtemp(tmpl.data());
 
   std::vector<double> setup, sim, with_csv, igrf_us, rhs_ns, process, process_interp, first_step, cpu_ideal, cpu_env,
-      cpu_real, cpu_interp, cpu_group;
+      cpu_real, cpu_interp, cpu_group, main_cpu, env_cpu, csv_cpu, all_cpu, floor, over_floor;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const double pace_begin = pace_gadd_s();
   const char* bin_env = std::getenv("SUNSIM_BINARY");
   const std::string sunsim = bin_env && *bin_env ? bin_env : SUNSIM_BINARY_PATH;
   long steps = 0;
@@ -117,11 +150,15 @@ int main(int argc, char** argv) {
     setup.push_back(seconds_since(t0));
 
     Drop drop;
+    double main0 = thread_cpu_s(), all0 = process_cpu_s();
     t0 = clk::now();
     const Summary s = run_simulation(rc.scenario, igrf, drop);
     sim.push_back(seconds_since(t0));
+    const double main_nocsv = thread_cpu_s() - main0, all_nocsv = process_cpu_s() - all0;
     steps = s.control_steps;
 
+    main0 = thread_cpu_s();
+    all0 = process_cpu_s();
     t0 = clk::now();
     {
       CsvWriter csv(dir + "/bench.csv", rc.scenario, sun_direction(rc.scenario));
@@ -129,6 +166,12 @@ int main(int argc, char** argv) {
       csv.commit();
     }
     with_csv.push_back(seconds_since(t0));
+    main_cpu.push_back(thread_cpu_s() - main0);
+    all_cpu.push_back(process_cpu_s() - all0);
+    env_cpu.push_back(all_nocsv - main_nocsv);
+    csv_cpu.push_back(all_cpu.back() - all_nocsv);
+    floor.push_back(std::max(main_cpu.back(), all_cpu.back() / cores));
+    over_floor.push_back(with_csv.back() / floor.back());
 
     // the process as a user runs it
     t0 = clk::now();
@@ -185,12 +228,14 @@ int main(int argc, char** argv) {
     rhs_ns.push_back(seconds_since(t0) / n_rhs * 1e9);
     g_sink = acc;
   }
+  const double pace_end = pace_gadd_s();
   std::remove((dir + "/bench.csv").c_str());
   ::rmdir(dir.c_str());
 
   const double sim_s = median(sim), csv_s = std::max(0.0, median(with_csv) - sim_s), setup_s = median(setup);
   std::printf("sunsim bench: configs/case4000.json as shipped, %s s simulated, median of %d runs\n", duration.c_str(),
               repeats);
+  std::printf("  %-44s %6.2f %5.2f\n", "machine pace, Gadd/s (before, after)", pace_begin, pace_end);
   std::printf("  %-44s %12.4f\n", "IGRF-13 deg 13, geodetic (us / eval)", median(igrf_us));
   std::printf("  %-44s %12.1f\n", "gyrostat right-hand side (ns / eval)", median(rhs_ns));
   std::printf("  %-44s %12.3f\n", "control step, whole simulation (us)", sim_s / steps * 1e6);
@@ -199,6 +244,13 @@ int main(int argc, char** argv) {
   std::printf("  %-44s %12.3f\n", "CSV output at 1 Hz, added (s)", csv_s);
   std::printf("  %-44s %12.3f\n", "total: set-up + simulation + CSV (s)", setup_s + median(with_csv));
   const double ci = median(cpu_ideal);
+  std::printf("  %-44s %12.3f\n", "  its threads' CPU: main (s)", median(main_cpu));
+  std::printf("  %-44s %12.3f\n", "    environment, without its main thread (s)", median(env_cpu));
+  std::printf("  %-44s %12.3f\n", "    CSV, added (s)", median(csv_cpu));
+  std::printf("  %-44s %12.3f\n", "    all threads (s)", median(all_cpu));
+  std::printf("  %-44s %12.3f\n", ("  floor: max(main, all / " + std::to_string(cores) + " cores) (s)").c_str(),
+              median(floor));
+  std::printf("  %-44s %12.2f\n", "  its wall time over the floor", median(over_floor));
   std::printf("  %-44s %12.3f\n", "the sunsim run process, wall (s)", median(process));
   std::printf("  %-44s %12.3f\n", "  with environment_interval_s = 5, wall (s)", median(process_interp));
   std::printf("  %-44s %12.2f\n", "start-up to the first control step (ms)", median(first_step));
@@ -209,10 +261,14 @@ int main(int argc, char** argv) {
   std::printf("  %-44s %12.3f\n", "  and in a group of four (SIMD lanes), per case", median(cpu_group));
   std::printf("BENCH igrf_us=%.4f rhs_ns=%.1f step_us=%.3f setup_s=%.4f sim_s=%.3f csv_s=%.3f total_s=%.3f "
               "process_s=%.3f process_interp_s=%.3f first_step_ms=%.2f case_cpu_s=%.3f env_x=%.2f real_x=%.2f "
-              "case_interp_cpu_s=%.3f case_group_cpu_s=%.3f group_x=%.3f\n",
+              "case_interp_cpu_s=%.3f case_group_cpu_s=%.3f group_x=%.3f main_cpu_s=%.3f env_cpu_s=%.3f "
+              "csv_cpu_s=%.3f all_cpu_s=%.3f floor_s=%.3f wall_over_floor=%.2f cores=%u pace_gadd_s=%.3f "
+              "pace_gadd_s_end=%.3f\n",
               median(igrf_us), median(rhs_ns), sim_s / steps * 1e6, setup_s, sim_s, csv_s,
               setup_s + median(with_csv), median(process), median(process_interp), median(first_step), ci,
               median(cpu_env) / ci,
-              median(cpu_real) / ci, median(cpu_interp), median(cpu_group), median(cpu_group) / median(cpu_interp));
+              median(cpu_real) / ci, median(cpu_interp), median(cpu_group), median(cpu_group) / median(cpu_interp),
+              median(main_cpu), median(env_cpu), median(csv_cpu), median(all_cpu), median(floor), median(over_floor),
+              cores, pace_begin, pace_end);
   return 0;
 }

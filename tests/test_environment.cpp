@@ -90,6 +90,9 @@ TEST_CASE("the stream is Environment::at bit for bit across its blocks", "[envir
       while (EnvironmentStream::block_start(b + 1) <= k) ++b;
       if (k > 0 && held != (EnvironmentStream::block_start(b) < k)) ++holds_wrong;
       const EnvironmentSample& s = stream.at(k);
+      stream.prefetch(k + 4);  // a hint (the run loop's): inside, past and before the block at hand, no effect
+      stream.prefetch(k - 300);
+      stream.prefetch(k + 5000);
       if (held && last && !same_stored(*last, last_copy)) ++stale;
       if (!same_bits(s, env.at(static_cast<double>(k) * sc.control_dt))) {
         if (bad++ < 3) UNSCOPED_INFO(name << " (" << overrides.back() << ") differs at k = " << k);

@@ -169,7 +169,8 @@ class EnvironmentStream {
   /// two thirds of RunLoop::act's time in `perf record`; a campaign group's case, 15 % of its time).
   /// (On x86-64 an instruction of its own: GCC 12 drops a __builtin_prefetch behind this function's test.)
   void prefetch(long k) const {
-    if (k >= cur_end_) return;
+    // (the block's samples: the last block ends at the run's last sample, before cur_end_)
+    if (k < cur_start_ || static_cast<std::size_t>(k - cur_start_) >= cur_.size()) return;
     const char* p = reinterpret_cast<const char*>(cur_.data() + (k - cur_start_));
     for (std::size_t off = 0; off < sizeof(EnvironmentSample); off += 64) prefetch_line(p + off);
     prefetch_line(p + sizeof(EnvironmentSample) - 1);

@@ -20,16 +20,21 @@
 //   case_group_cpu_s  per case, the shipped campaign's first four cases (campaign_acq4000.json, 24 h: case4000
 //                 dispersed, environment_interval_s 5) as its worker runs them, one group of four
 //                 (run_case_group: the plants' RK4 steps in SIMD lanes); group_x = it / case_interp_cpu_s
-//   main_cpu_s, env_cpu_s, csv_cpu_s, all_cpu_s  the CPU time of the in-process 24-h run with its CSV by thread:
-//                 the main thread's (the loop: sensors, flight software, RK4), the environment's blocks (the
-//                 run without output less its main thread) and the CSV's (what the CSV adds), all threads'
-//   floor_s       max(main_cpu_s, all_cpu_s / cores): no schedule of these threads' work on this machine's cores
-//                 finishes sooner; wall_over_floor = the in-process run's wall time (total_s) / floor_s
-//   pace_gadd_s   the machine's pace before and after (pace_gadd_s_end): a chain of 3e8 dependent double
-//                 additions, in billions a second (one per add latency: proportional to the core's clock).
-//                 This shared machine's speed moves by up to 1.6x with its neighbours' load (not in the load
-//                 average): the times above scale with it
+//   main_cpu_s, env_cpu_s, csv_cpu_s, all_cpu_s  the CPU time of the in-process 24-h run with its CSV, in parts
+//                 that add up to all threads' (all_cpu_s): the main thread's in the run without output (the
+//                 loop: sensors, flight software, RK4; the environment's first block, computed on it), the
+//                 environment's other blocks (that run's other threads) and what the CSV adds (on its thread and
+//                 the main thread's hand-offs: the run with the CSV less the run without)
+//   floor_s       max(the main thread's CPU in the run with its CSV, all_cpu_s / cores), cores = the CPUs this
+//                 process may run on: no schedule of these threads' work on them finishes sooner;
+//                 wall_over_floor = that run's wall time (total_s - setup_s) / floor_s
+//   pace_gadd_s   the machine's pace at bench_run's start and end (pace_gadd_s_end): a chain of 3e8 dependent
+//                 double additions, in billions a second (one per add latency: it follows the core's clock and
+//                 the time the core is taken from it, not the caches' or memory's contention). This shared
+//                 machine's speed moves by up to 1.6x with its neighbours' load, which the load average does not
+//                 show
 // Every figure is the median of N repeats (default 5). Usage: bench_run [repeats=5] [duration_s=86400]
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -81,8 +86,8 @@ double pace_gadd_s() {
   double acc = 0;
   const auto t0 = clk::now();
   for (long i = 0; i < n; ++i) acc += d;
+  g_pace_sink = acc;  // (stored before the clock is read: the chain is inside the interval)
   const double s = seconds_since(t0);
-  g_pace_sink = acc;
   return static_cast<double>(n) / s * 1e-9;
 }
 /// The first progress report is made at the first control step (k = 0).
@@ -137,8 +142,13 @@ int main(int argc, char** argv) {
   const std::string dir = ::mkdtemp(tmpl.data());
 
   std::vector<double> setup, sim, with_csv, igrf_us, rhs_ns, process, process_interp, first_step, cpu_ideal, cpu_env,
-      cpu_real, cpu_interp, cpu_group, main_cpu, env_cpu, csv_cpu, all_cpu, floor, over_floor;
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+      cpu_real, cpu_interp, cpu_group, main_cpu, env_cpu, csv_cpu, all_cpu, floor_cpu, over_floor;
+  unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    if (sched_getaffinity(0, sizeof set, &set) == 0) cores = std::max(1, CPU_COUNT(&set));
+  }
   const double pace_begin = pace_gadd_s();
   const char* bin_env = std::getenv("SUNSIM_BINARY");
   const std::string sunsim = bin_env && *bin_env ? bin_env : SUNSIM_BINARY_PATH;
@@ -166,12 +176,13 @@ int main(int argc, char** argv) {
       csv.commit();
     }
     with_csv.push_back(seconds_since(t0));
-    main_cpu.push_back(thread_cpu_s() - main0);
+    const double main_csv = thread_cpu_s() - main0;
     all_cpu.push_back(process_cpu_s() - all0);
+    main_cpu.push_back(main_nocsv);
     env_cpu.push_back(all_nocsv - main_nocsv);
-    csv_cpu.push_back(all_cpu.back() - all_nocsv);
-    floor.push_back(std::max(main_cpu.back(), all_cpu.back() / cores));
-    over_floor.push_back(with_csv.back() / floor.back());
+    csv_cpu.push_back(all_cpu.back() - all_nocsv);  // (a difference of two runs: may come out slightly negative)
+    floor_cpu.push_back(std::max(main_csv, all_cpu.back() / cores));
+    over_floor.push_back(with_csv.back() / floor_cpu.back());
 
     // the process as a user runs it
     t0 = clk::now();
@@ -235,7 +246,7 @@ int main(int argc, char** argv) {
   const double sim_s = median(sim), csv_s = std::max(0.0, median(with_csv) - sim_s), setup_s = median(setup);
   std::printf("sunsim bench: configs/case4000.json as shipped, %s s simulated, median of %d runs\n", duration.c_str(),
               repeats);
-  std::printf("  %-44s %6.2f %5.2f\n", "machine pace, Gadd/s (before, after)", pace_begin, pace_end);
+  std::printf("  %-44s %6.2f %5.2f\n", "machine pace, Gadd/s (at the start, the end)", pace_begin, pace_end);
   std::printf("  %-44s %12.4f\n", "IGRF-13 deg 13, geodetic (us / eval)", median(igrf_us));
   std::printf("  %-44s %12.1f\n", "gyrostat right-hand side (ns / eval)", median(rhs_ns));
   std::printf("  %-44s %12.3f\n", "control step, whole simulation (us)", sim_s / steps * 1e6);
@@ -244,13 +255,13 @@ int main(int argc, char** argv) {
   std::printf("  %-44s %12.3f\n", "CSV output at 1 Hz, added (s)", csv_s);
   std::printf("  %-44s %12.3f\n", "total: set-up + simulation + CSV (s)", setup_s + median(with_csv));
   const double ci = median(cpu_ideal);
-  std::printf("  %-44s %12.3f\n", "  its threads' CPU: main (s)", median(main_cpu));
-  std::printf("  %-44s %12.3f\n", "    environment, without its main thread (s)", median(env_cpu));
+  std::printf("  %-44s %12.3f\n", "  its CPU: main thread, without output (s)", median(main_cpu));
+  std::printf("  %-44s %12.3f\n", "    environment's other blocks (s)", median(env_cpu));
   std::printf("  %-44s %12.3f\n", "    CSV, added (s)", median(csv_cpu));
   std::printf("  %-44s %12.3f\n", "    all threads (s)", median(all_cpu));
   std::printf("  %-44s %12.3f\n", ("  floor: max(main, all / " + std::to_string(cores) + " cores) (s)").c_str(),
-              median(floor));
-  std::printf("  %-44s %12.2f\n", "  its wall time over the floor", median(over_floor));
+              median(floor_cpu));
+  std::printf("  %-44s %12.2f\n", "  the run's wall time (with CSV) over the floor", median(over_floor));
   std::printf("  %-44s %12.3f\n", "the sunsim run process, wall (s)", median(process));
   std::printf("  %-44s %12.3f\n", "  with environment_interval_s = 5, wall (s)", median(process_interp));
   std::printf("  %-44s %12.2f\n", "start-up to the first control step (ms)", median(first_step));
@@ -268,7 +279,7 @@ int main(int argc, char** argv) {
               setup_s + median(with_csv), median(process), median(process_interp), median(first_step), ci,
               median(cpu_env) / ci,
               median(cpu_real) / ci, median(cpu_interp), median(cpu_group), median(cpu_group) / median(cpu_interp),
-              median(main_cpu), median(env_cpu), median(csv_cpu), median(all_cpu), median(floor), median(over_floor),
+              median(main_cpu), median(env_cpu), median(csv_cpu), median(all_cpu), median(floor_cpu), median(over_floor),
               cores, pace_begin, pace_end);
   return 0;
 }

@@ -90,9 +90,6 @@ TEST_CASE("the stream is Environment::at bit for bit across its blocks", "[envir
       while (EnvironmentStream::block_start(b + 1) <= k) ++b;
       if (k > 0 && held != (EnvironmentStream::block_start(b) < k)) ++holds_wrong;
       const EnvironmentSample& s = stream.at(k);
-      stream.prefetch(k + 4);  // a hint (the run loop's): inside, past and before the block at hand, no effect
-      stream.prefetch(k - 300);
-      stream.prefetch(k + 5000);
       if (held && last && !same_stored(*last, last_copy)) ++stale;
       if (!same_bits(s, env.at(static_cast<double>(k) * sc.control_dt))) {
         if (bad++ < 3) UNSCOPED_INFO(name << " (" << overrides.back() << ") differs at k = " << k);
@@ -110,6 +107,44 @@ TEST_CASE("the stream is Environment::at bit for bit across its blocks", "[envir
   CHECK(EnvironmentStream::block_start(4) == 256 + 512 + 1024 + 2048);
   CHECK(EnvironmentStream::block_start(5) == 3840 + 4096);
   CHECK(EnvironmentStream::block_start(7) == 3840 + 3 * 4096);
+}
+
+TEST_CASE("the stream prefetches only samples of the block at hand", "[environment]") {
+  // prefetch(k) touches prefetch_target(k): &at(k) when the block at hand holds k, else nothing. Threaded and
+  // inline, exact and interpolated (every 5 samples), over runs whose last block is short (n = 3000: blocks of
+  // 256, 512, 1024, then 1208 of 2048).
+  const Scenario sc = scenario("case4000", {"duration_s=300"});
+  const Environment env(environment_settings(sc), igrf());
+  const long n = 3000;
+  for (const bool ahead : {true, false})
+    for (const long every : {1L, 5L}) {
+      EnvironmentStream stream(env, sc.control_dt, n, ahead, every);
+      long wrong = 0, inside = 0, outside = 0;
+      for (long k = 0; k <= n; ++k) {
+        const EnvironmentSample* here = &stream.at(k);
+        if (stream.prefetch_target(k) != here) ++wrong;
+        for (const long d : {-300L, -1L, 1L, 4L, 600L, 5000L}) {
+          const long j = k + d;
+          const EnvironmentSample* t = stream.prefetch_target(j);
+          long b = 0;
+          while (EnvironmentStream::block_start(b + 1) <= k) ++b;
+          const bool held = j >= 0 && j <= n && EnvironmentStream::block_start(b) <= j &&
+                            j < EnvironmentStream::block_start(b + 1);
+          if (held) {
+            ++inside;
+            if (t != here + d) ++wrong;
+          } else {
+            ++outside;
+            if (t != nullptr) ++wrong;
+          }
+          stream.prefetch(j);
+        }
+      }
+      INFO("ahead " << ahead << ", every " << every);
+      CHECK(wrong == 0);
+      CHECK(inside > 0);
+      CHECK(outside > 0);
+    }
 }
 
 TEST_CASE("the Sun sources: fixed, Almanac from the satellite, ERFA tabulated", "[environment]") {

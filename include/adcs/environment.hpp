@@ -167,13 +167,19 @@ class EnvironmentStream {
   /// environment's thread (or, inline, long before its samples are read) and read one sample a step, which the
   /// hardware's prefetchers did not foresee: the reads of the next sample's field waited on memory (24-h case4000:
   /// two thirds of RunLoop::act's time in `perf record`; a campaign group's case, 15 % of its time).
-  /// (On x86-64 an instruction of its own: GCC 12 drops a __builtin_prefetch behind this function's test.)
+  /// (On x86-64 an instruction of its own: GCC 12 dropped __builtin_prefetch from this function.)
   void prefetch(long k) const {
-    // (the block's samples: the last block ends at the run's last sample, before cur_end_)
-    if (k < cur_start_ || static_cast<std::size_t>(k - cur_start_) >= cur_.size()) return;
-    const char* p = reinterpret_cast<const char*>(cur_.data() + (k - cur_start_));
+    const EnvironmentSample* s = prefetch_target(k);
+    if (!s) return;
+    const char* p = reinterpret_cast<const char*>(s);
     for (std::size_t off = 0; off < sizeof(EnvironmentSample); off += 64) prefetch_line(p + off);
     prefetch_line(p + sizeof(EnvironmentSample) - 1);
+  }
+  /// What prefetch(k) brings in: sample k of the block at hand (&at(k) without moving), or nullptr when the block
+  /// does not hold it (the last block ends at the run's last sample, before the block's nominal end).
+  const EnvironmentSample* prefetch_target(long k) const {
+    if (k < cur_start_ || static_cast<std::size_t>(k - cur_start_) >= cur_.size()) return nullptr;
+    return cur_.data() + (k - cur_start_);
   }
   /// Whether at(k) would return from the block at hand, leaving the references it gave valid.
   bool holds(long k) const { return k >= cur_start_ && k < cur_end_; }

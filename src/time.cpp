@@ -146,20 +146,15 @@ JulianDate jd_add_seconds(const JulianDate& jd, double seconds) {
   return normalise(jd.day + whole_days, jd.frac + rem_seconds / seconds_per_day);
 }
 
-double decimal_year(const JulianDate& jd_in) {
-  check_finite(jd_in, "decimal_year");
-  const JulianDate jd = normalise(jd_in.day, jd_in.frac);
-  // Only the year of the calendar date is needed (jd_to_utc's date part; its time of day is not: the environment
-  // calls this at every control sample).
-  int year = 0, month = 0, day = 0;
-  calendar_from_day_number(static_cast<long long>(jd.day + 0.5), year, month, day);
-  const double jan1 = static_cast<double>(julian_day_number(year, 1, 1)) - 0.5;
-  const double days_in_year = is_leap_year(year) ? 366.0 : 365.0;
-  return year + ((jd.day - jan1) + jd.frac) / days_in_year;
+double decimal_year(const JulianDate& jd) {
+  double y = 0;
+  decimal_years(&jd, 1, &y);
+  return y;
 }
 
 void decimal_years(const JulianDate* jd_in, std::size_t n, double* out) {
-  // decimal_year's operations; its year, Jan 1 and length of year depend on the normalised day alone
+  // Only the year of the calendar date is needed (jd_to_utc's date part; its time of day is not), and it depends
+  // on the normalised day alone: computed once per day of the dates (the environment's samples, many a day).
   double day_at_hand = std::numeric_limits<double>::quiet_NaN();  // (never equal: the first date computes them)
   int year = 0;
   double jan1 = 0, days_in_year = 0;

@@ -123,11 +123,11 @@ TEST_CASE("the stream prefetches only samples of the block at hand", "[environme
       for (long k = 0; k <= n; ++k) {
         const EnvironmentSample* here = &stream.at(k);
         if (stream.prefetch_target(k) != here) ++wrong;
+        long b = 0;  // the block at hand
+        while (EnvironmentStream::block_start(b + 1) <= k) ++b;
         for (const long d : {-300L, -1L, 1L, 4L, 600L, 5000L}) {
           const long j = k + d;
           const EnvironmentSample* t = stream.prefetch_target(j);
-          long b = 0;
-          while (EnvironmentStream::block_start(b + 1) <= k) ++b;
           const bool held = j >= 0 && j <= n && EnvironmentStream::block_start(b) <= j &&
                             j < EnvironmentStream::block_start(b + 1);
           if (held) {

@@ -176,8 +176,10 @@ TEST_CASE("decimal_year counts the elapsed fraction of the year, leap years incl
 }
 
 TEST_CASE("decimal_years is decimal_year bit for bit and throws as it does", "[time]") {
-  // Runs of dates as the environment's samples have them (0.1 s to 2 days apart, across midnights, year ends
-  // and leap days), in batches of 1 to 97, and dates given unnormalised (frac outside [0, 1)).
+  // decimal_year is decimal_years of one date, so this holds the year kept from date to date to the year
+  // computed afresh for each. Runs of dates as the environment's samples have them (0.1 s to 2 days apart,
+  // across midnights, year ends and leap days), in batches of 1 to 97, and dates given unnormalised (frac
+  // outside [0, 1)).
   const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
   long compared = 0, differing = 0;
   const double steps[] = {0.1, 1.0, 3599.9, 86399.95, 172800.0};

@@ -42,9 +42,9 @@ JulianDate jd_add_seconds(const JulianDate& jd, double seconds);
 /// Decimal year of a UTC instant (convention above).
 double decimal_year(const UtcCalendar& utc);
 double decimal_year(const JulianDate& jd);
-/// out[i] = decimal_year(jd[i]) for i < n, bit for bit, throwing as it does for the first jd that fails: the
-/// calendar year (integer divisions) is computed once per day of the dates, not per date (the environment's
-/// samples, many a day).
+/// out[i] = decimal_year(jd[i]) for i < n (decimal_year is this for one date), throwing for the first jd that
+/// fails: the calendar year (integer divisions) is computed once per day of the dates, not per date (the
+/// environment's samples, many a day).
 void decimal_years(const JulianDate* jd, std::size_t n, double* out);
 /// Greenwich mean sidereal time [rad, 0 <= gmst < 2 pi], exactly the assignment's appendix [2] ([1, Eq. 3-47]),
 /// with t = (JD_UT1 - 2451545.0) / 36525 computed from the two parts of the date.

@@ -113,7 +113,7 @@ void Environment::orbit_and_points(const double* t, std::size_t n, EnvironmentSa
     Vec3 r_e[chunk];
     GeodeticPoint g[chunk];
     for (std::size_t i = 0; i < m; ++i) r_e[i] = env[i].D_e_i * env[i].orbit.r_i;
-    ecef_to_geodetic_points(r_e, m, g);
+    ecef_to_geodetic_points(r_e, m, g, false);  // the latitude's sine and cosine, not its angle
     double year_dec[chunk];
     decimal_years(jd, m, year_dec);  // after the point, as one at a time
     for (std::size_t i = 0; i < m; ++i) fp[i].year_dec = year_dec[i];

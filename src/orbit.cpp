@@ -12,6 +12,9 @@
 //   that would leave the bracket is replaced by bisection, and the bracket shrinks at every step. This converges
 //   for every 0 <= e < 1 and every M (including e -> 1, M -> 0, where f' -> 1 - e is small); it stops when a
 //   step falls to 1e-15 rad (the ulp of 2 pi is 8.9e-16), leaving |E - e sin E - M| at the rounding level.
+//   sin E and cos E are taken from libm once, at the start, and turned by each step after it (small_rotation.hpp):
+//   the iterates' libm sincos calls were most of a sample's cost. The position and velocity then need no angle:
+//   cos nu and sin nu follow from cos E and sin E [1, Eq. 2-9, 2-10]; nu itself (an output column) is one atan2.
 #include "adcs/orbit.hpp"
 
 #include <algorithm>
@@ -23,6 +26,7 @@
 #include "adcs/error.hpp"
 #include "adcs/remainder.hpp"
 #include "adcs/units.hpp"
+#include "small_rotation.hpp"
 
 namespace adcs {
 namespace {
@@ -53,68 +57,59 @@ void check_eccentricity(double e, const char* where) {
 
 }  // namespace
 
-double solve_kepler(double M_in, double e) {
-  check_eccentricity(e, "solve_kepler");
-  if (!std::isfinite(M_in)) throw ConfigError("solve_kepler: mean anomaly M = " + num(M_in) + " rad is not finite");
-  const double M = wrap_two_pi(M_in);
-  if (e == 0.0) return M;
-
-  double lo = M - e, hi = M + e;                                 // the root's bracket
-  // Danby's start [3], E = M + 0.85 e sign(sin M). M is in [0, 2 pi): sin M >= 0 exactly for M <= pi_double
-  // (the double nearest pi is below pi, the next one above it; sin is correctly signed there), so the sign
-  // needs no sine (test_orbit checks the equivalence around 0, pi and 2 pi).
-  double E = M + 0.85 * e * (M <= units::pi ? 1.0 : -1.0);
-  if (!(E > lo && E < hi)) E = 0.5 * (lo + hi);
-  constexpr int max_iterations = 100;
-  for (int k = 0; k < max_iterations; ++k) {
-    const double f = E - e * std::sin(E) - M;
-    if (f == 0.0) break;
-    if (f > 0.0) {
-      hi = E;
-    } else {
-      lo = E;
-    }
-    double E_next = E - f / (1.0 - e * std::cos(E));  // Newton [1, Alg. 2]
-    if (!(E_next > lo && E_next < hi)) E_next = 0.5 * (lo + hi);
-    const double step = E_next - E;
-    E = E_next;
-    if (std::abs(step) <= 1e-15 || hi - lo <= 1e-15) break;
-  }
-  return wrap_two_pi(E);
+double solve_kepler(double M, double e) {
+  double E;
+  solve_kepler_many(&M, 1, e, &E);
+  return E;
 }
 
-void solve_kepler_many(const double* M_in, std::size_t n, double e, double* E_out) {
-  // solve_kepler's statements, each for the n anomalies side by side (the iteration one step at a time for those
-  // still iterating), with the same operations per anomaly.
+void solve_kepler_many(const double* M_in, std::size_t n, double e, double* E_out, double* sin_E, double* cos_E) {
+  // The anomalies side by side (the iteration one step at a time for those still iterating), the same operations
+  // for each: the answer of one does not depend on the others.
   constexpr std::size_t most = 64;
   if (n > most) {
-    for (std::size_t i0 = 0; i0 < n; i0 += most) solve_kepler_many(M_in + i0, std::min(most, n - i0), e, E_out + i0);
+    for (std::size_t i0 = 0; i0 < n; i0 += most) {
+      const std::size_t m = std::min(most, n - i0);
+      solve_kepler_many(M_in + i0, m, e, E_out + i0, sin_E ? sin_E + i0 : nullptr, cos_E ? cos_E + i0 : nullptr);
+    }
     return;
   }
   check_eccentricity(e, "solve_kepler");
-  double M[most], lo[most], hi[most], E[most];
+  double M[most], lo[most], hi[most], E[most], s[most], c[most];
   bool going[most];
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(M_in[i])) solve_kepler(M_in[i], e);  // throws its error
+    if (!std::isfinite(M_in[i]))
+      throw ConfigError("solve_kepler: mean anomaly M = " + num(M_in[i]) + " rad is not finite");
     M[i] = wrap_two_pi(M_in[i]);
   }
   if (e == 0.0) {
-    for (std::size_t i = 0; i < n; ++i) E_out[i] = M[i];
+    for (std::size_t i = 0; i < n; ++i) {
+      E_out[i] = M[i];
+      if (sin_E) sin_E[i] = std::sin(M[i]);
+      if (cos_E) cos_E[i] = std::cos(M[i]);
+    }
     return;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    lo[i] = M[i] - e;
+    lo[i] = M[i] - e;  // the root's bracket
     hi[i] = M[i] + e;
+    // Danby's start [3], E = M + 0.85 e sign(sin M). M is in [0, 2 pi): sin M >= 0 exactly for M <= pi_double
+    // (the double nearest pi is below pi, the next one above it; sin is correctly signed there), so the sign
+    // needs no sine (test_orbit checks the equivalence around 0, pi and 2 pi).
     E[i] = M[i] + 0.85 * e * (M[i] <= units::pi ? 1.0 : -1.0);
     if (!(E[i] > lo[i] && E[i] < hi[i])) E[i] = 0.5 * (lo[i] + hi[i]);
+    s[i] = std::sin(E[i]);
+    c[i] = std::cos(E[i]);
     going[i] = true;
   }
+  // Newton [1, Alg. 2], kept in the bracket (bisection when a step would leave it); sin E and cos E turned by each
+  // step (small_rotation.hpp), libm's after a bisection or a step above 1/64 rad.
   constexpr int max_iterations = 100;
   for (int k = 0; k < max_iterations; ++k) {
     bool any = false;
     for (std::size_t i = 0; i < n; ++i) {
       if (!going[i]) continue;
-      const double f = E[i] - e * std::sin(E[i]) - M[i];
+      const double f = E[i] - e * s[i] - M[i];
       if (f == 0.0) {
         going[i] = false;
         continue;
@@ -124,10 +119,20 @@ void solve_kepler_many(const double* M_in, std::size_t n, double e, double* E_ou
       } else {
         lo[i] = E[i];
       }
-      double E_next = E[i] - f / (1.0 - e * std::cos(E[i]));
-      if (!(E_next > lo[i] && E_next < hi[i])) E_next = 0.5 * (lo[i] + hi[i]);
+      double E_next = E[i] - f / (1.0 - e * c[i]);
+      bool fresh = false;
+      if (!(E_next > lo[i] && E_next < hi[i])) {
+        E_next = 0.5 * (lo[i] + hi[i]);
+        fresh = true;
+      }
       const double step = E_next - E[i];
       E[i] = E_next;
+      if (fresh || !(std::abs(step) <= detail::small_turn_max)) {
+        s[i] = std::sin(E[i]);
+        c[i] = std::cos(E[i]);
+      } else {
+        detail::turn_by_small_angle(s[i], c[i], step);
+      }
       if (std::abs(step) <= 1e-15 || hi[i] - lo[i] <= 1e-15) {
         going[i] = false;
         continue;
@@ -136,7 +141,11 @@ void solve_kepler_many(const double* M_in, std::size_t n, double e, double* E_ou
     }
     if (!any) break;
   }
-  for (std::size_t i = 0; i < n; ++i) E_out[i] = wrap_two_pi(E[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    E_out[i] = wrap_two_pi(E[i]);
+    if (sin_E) sin_E[i] = s[i];
+    if (cos_E) cos_E[i] = c[i];
+  }
 }
 
 double true_from_eccentric(double E, double e) {
@@ -179,46 +188,41 @@ TwoBodyOrbit::TwoBodyOrbit(const KeplerElements& el) : el_(el) {
   D_i_pqw_ = rot3(-el.raan) * rot1(-el.i) * rot3(-el.argp);
   p_ = el.a * (1.0 - el.e * el.e);  // constants of at(): computed once, the same bits
   k_ = std::sqrt(earth::mu / p_);
+  q_ = std::sqrt(1.0 - el.e * el.e);
+  b_ = el.a * q_;
 }
 
 double TwoBodyOrbit::period() const { return two_pi / n_; }  // = 2 pi sqrt(a^3 / mu)
 
 OrbitState TwoBodyOrbit::at(double t) const {
-  if (!std::isfinite(t)) throw ConfigError("orbit: time t = " + num(t) + " s since the epoch must be finite");
   OrbitState s;
-  s.M = wrap_two_pi(M0_ + n_ * t);  // [2]
-  s.E = solve_kepler(s.M, el_.e);
-  s.nu = true_from_eccentric(s.E, el_.e);
-  // COE2RV [1, Alg. 10]: perifocal position and velocity from the semi-latus rectum p = a (1 - e^2).
-  const double e = el_.e, p = p_, k = k_;
-  const double cn = std::cos(s.nu), sn = std::sin(s.nu);
-  const double r = p / (1.0 + e * cn);
-  s.r_i = D_i_pqw_ * Vec3(r * cn, r * sn, 0.0);
-  s.v_i = D_i_pqw_ * Vec3(-k * sn, k * (e + cn), 0.0);
+  at_many(&t, 1, &s);
   return s;
 }
 
 void TwoBodyOrbit::at_many(const double* t, std::size_t n, OrbitState* out) const {
-  // at()'s statements, each for every sample before the next (the same operations per sample).
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(t[i])) at(t[i]);  // throws at()'s error
-    out[i].M = wrap_two_pi(M0_ + n_ * t[i]);
+    if (!std::isfinite(t[i])) throw ConfigError("orbit: time t = " + num(t[i]) + " s since the epoch must be finite");
+    out[i].M = wrap_two_pi(M0_ + n_ * t[i]);  // [2]
   }
-  double M[64], E[64];
-  for (std::size_t i0 = 0; i0 < n; i0 += 64) {  // solve_kepler(out[i].M, e) of each
+  const double e = el_.e, a = el_.a, b = b_, k = k_, q = q_;
+  double M[64], E[64], sE[64], cE[64];
+  for (std::size_t i0 = 0; i0 < n; i0 += 64) {
     const std::size_t m = std::min<std::size_t>(64, n - i0);
     for (std::size_t i = 0; i < m; ++i) M[i] = out[i0 + i].M;
-    solve_kepler_many(M, m, el_.e, E);
-    for (std::size_t i = 0; i < m; ++i) out[i0 + i].E = E[i];
-  }
-  for (std::size_t i = 0; i < n; ++i) out[i].nu = true_from_eccentric(out[i].E, el_.e);
-  const double e = el_.e, p = p_, k = k_;
-  for (std::size_t i = 0; i < n; ++i) {
-    OrbitState& s = out[i];
-    const double cn = std::cos(s.nu), sn = std::sin(s.nu);
-    const double r = p / (1.0 + e * cn);
-    s.r_i = D_i_pqw_ * Vec3(r * cn, r * sn, 0.0);
-    s.v_i = D_i_pqw_ * Vec3(-k * sn, k * (e + cn), 0.0);
+    solve_kepler_many(M, m, e, E, sE, cE);
+    for (std::size_t i = 0; i < m; ++i) {
+      OrbitState& s = out[i0 + i];
+      s.E = E[i];
+      // COE2RV [1, Alg. 10] with the true anomaly's cosine and sine from E's [1, Eq. 2-9, 2-10]:
+      // cos nu = (cos E - e) / (1 - e cos E), sin nu = sqrt(1 - e^2) sin E / (1 - e cos E); the perifocal
+      // position r (cos nu, sin nu) = (a (cos E - e), b sin E), the velocity sqrt(mu / p) (-sin nu, e + cos nu).
+      const double den = 1.0 - e * cE[i];
+      const double cn = (cE[i] - e) / den, sn = q * sE[i] / den;
+      s.nu = wrap_two_pi(std::atan2(sn, cn));
+      s.r_i = D_i_pqw_ * Vec3(a * (cE[i] - e), b * sE[i], 0.0);
+      s.v_i = D_i_pqw_ * Vec3(-k * sn, k * (e + cn), 0.0);
+    }
   }
 }
 

@@ -10,7 +10,10 @@
 //   4. ECEF -> geodetic -> ECEF round trips for 20 000 directions and radii from 6279 km (99 km below the equator) to 106 378 km:
 //      the point is recovered to < 1e-6 m.
 //   5. ecef_to_geodetic_point (the environment's form) gives ecef_to_geodetic's latitude and height bit for bit,
-//      with std::sin / std::cos of that latitude and std::hypot(x, y), over the same 20 000 points and the poles.
+//      and std::hypot(x, y), its latitude's sine and cosine within 1 ulp of std::sin / std::cos of that latitude,
+//      over the same 20 000 points and the poles.
+//   6. ecef_to_geodetic against the method before its sines were carried through the Newton steps (libm's at
+//      every iterate, in the test): 200 000 points, latitude within 2 ulp, height within 1e-15 relative.
 // Sources:
 //   [V] Vallado (2013), Ex. 3-3 (ECEF to geodetic latitude, longitude, height), with his Earth constants
 //       R = 6378.1363 km, e = 0.081819221456 (not exactly WGS84's 6378.137 km, 0.0818191908426).
@@ -118,15 +121,17 @@ TEST_CASE("ECEF -> geodetic -> ECEF round trips over directions and radii", "[ge
   CHECK(max_r <= 1e-6);
 }
 
-TEST_CASE("ecef_to_geodetic_point gives the bits of ecef_to_geodetic", "[geodesy]") {
+TEST_CASE("ecef_to_geodetic_point gives the bits of ecef_to_geodetic and the sines of its latitude", "[geodesy]") {
+  // lat, h and p bit for bit; sin_lat and cos_lat (a sin beta, b cos beta normalised, no trigonometry) within
+  // 2.3e-16 of libm's of lat: 1 ulp of a value in [0.5, 1) (measured when written: 2.2e-16).
   long differ = 0, n = 0;
+  double worst = 0;
   const auto check = [&](const Vec3& r) {
     const Geodetic g = ecef_to_geodetic(r);
     const GeodeticPoint p = ecef_to_geodetic_point(r);
     ++n;
-    if (!(p.lat == g.lat && p.h == g.h && p.sin_lat == std::sin(g.lat) && p.cos_lat == std::cos(g.lat) &&
-          p.p == std::hypot(r.x(), r.y())))
-      ++differ;
+    if (!(p.lat == g.lat && p.h == g.h && p.p == std::hypot(r.x(), r.y()))) ++differ;
+    worst = std::max({worst, std::abs(p.sin_lat - std::sin(g.lat)), std::abs(p.cos_lat - std::cos(g.lat))});
   };
   for (int i = 0; i < 20000; ++i) {
     const double u = (i + 0.5) / 20000.0, lat = std::asin(2 * u - 1), lon = 2.399963229728653 * i;  // Fibonacci
@@ -134,8 +139,57 @@ TEST_CASE("ecef_to_geodetic_point gives the bits of ecef_to_geodetic", "[geodesy
     check(radius * Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)));
   }
   for (double z : {6356752.314245, -6356752.314245, 7e6, -7e6}) check(Vec3(0, 0, z));
-  INFO(differ << " of " << n << " points differ");
+  INFO(differ << " of " << n << " points differ; sines and cosines off by up to " << worst);
   CHECK(differ == 0);
+  CHECK(worst <= 2.3e-16);
+  CHECK(worst > 0.0);  // (they are not libm's: were they, this test would not be measuring the normalisation)
+}
+
+namespace {
+// The version before 2026-12 (a612fba's geodesy.cpp): the same Newton iteration on beta with libm's sine and
+// cosine of every iterate, beta0 = atan2(a z, b p), lat = atan2(a sin beta, b cos beta).
+Geodetic previous_method(const Vec3& r) {
+  constexpr double a = wgs84::a, b = wgs84::b, c2 = a * a - b * b;
+  const double p = std::hypot(r.x(), r.y()), z = r.z();
+  double beta = std::atan2(a * z, b * p);
+  for (int k = 0; k < 30; ++k) {
+    const double sb = std::sin(beta), cb = std::cos(beta);
+    const double f = c2 * sb * cb - a * p * sb + b * z * cb;
+    const double df = c2 * (cb * cb - sb * sb) - a * p * cb - b * z * sb;
+    if (df == 0.0) break;
+    const double step = f / df;
+    beta -= step;
+    if (std::abs(step) < 1e-9) break;
+  }
+  const double sb = std::sin(beta), cb = std::cos(beta);
+  Geodetic g;
+  g.lat = std::atan2(a * sb, b * cb);
+  g.h = (p - a * cb) * std::cos(g.lat) + (z - b * sb) * std::sin(g.lat);
+  return g;
+}
+}  // namespace
+
+TEST_CASE("ecef_to_geodetic agrees with the iteration that took libm's sines at every step", "[geodesy]") {
+  // The sines carried through the steps (small_rotation.hpp) instead of libm's at each: the issue of the
+  // performance work allows 1e-12 relative. Bounds: latitude 8.9e-16 rad (2 ulp of pi/2 .. 1; measured 4.4e-16),
+  // height 1e-15 of max(|h|, a) (measured 4.7e-16: 4.5e-8 m at 9.6e7 m), over 200 000 points from 99 km below
+  // the surface to 1e8 m, the poles, the axis and the centre.
+  double wlat = 0, wh = 0;
+  std::vector<Vec3> r;
+  for (int i = 0; i < 200000; ++i) {
+    const double u = (i + 0.5) / 200000.0, lat = std::asin(2 * u - 1), lon = 2.399963229728653 * i;  // Fibonacci
+    const double radius = 6279e3 + 1e8 * std::pow(std::fmod(0.618033988749895 * i, 1.0), 3);
+    r.push_back(radius * Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)));
+  }
+  for (double z : {6356752.314245, -6356752.314245, 7e6, -7e6, 0.0}) r.push_back(Vec3(0, 0, z));
+  for (const Vec3& x : r) {
+    const Geodetic g = ecef_to_geodetic(x), o = previous_method(x);
+    wlat = std::max(wlat, std::abs(g.lat - o.lat));
+    wh = std::max(wh, std::abs(g.h - o.h) / std::max(std::abs(o.h), wgs84::a));
+  }
+  INFO("latitude " << wlat << " rad, height " << wh << " relative");
+  CHECK(wlat <= 8.9e-16);
+  CHECK(wh <= 1e-15);
 }
 
 TEST_CASE("ecef_to_geodetic_points gives the bits of ecef_to_geodetic_point", "[geodesy]") {

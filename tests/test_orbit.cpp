@@ -17,6 +17,8 @@
 //      documented errors with exit code 3.
 //  10. The sign of sin M equals that of M <= pi over [0, 2 pi) (solve_kepler's start without a sine): a grid and
 //      the 200 000 doubles on each side of 0, pi and 2 pi.
+//  11. solve_kepler_many's carried sin E, cos E within 1 ulp of libm's; at() against COE2RV through nu and
+//      libm's cos nu, sin nu (the method before): r, v within 4e-15 relative.
 // Sources:
 //   [A] The assignment (../shared/spec/assignment-cmc-233-4.pt.md): epoch 2020-06-04 11:00:00 UTC,
 //       a = 7130.982 km, e = 0.001111, i = 98.405 deg, RAAN = 230.297 deg, argp = 90 deg, true anomaly 305 deg;
@@ -40,6 +42,7 @@
 #include <string>
 #include <vector>
 
+#include "adcs/attitude.hpp"
 #include "adcs/error.hpp"
 #include "adcs/orbit.hpp"
 #include "adcs/units.hpp"
@@ -395,6 +398,67 @@ TEST_CASE("the sign of sin M is that of M <= pi from 0 to 2 pi", "[orbit]") {
   }
   INFO(differ << " of " << n << " doubles differ");
   CHECK(differ == 0);
+}
+
+TEST_CASE("solve_kepler_many's sine and cosine of E are libm's within an ulp", "[orbit]") {
+  // The pair libm gives at the start and the steps turn (small_rotation.hpp), against std::sin and std::cos of
+  // the E returned, over the convergence test's anomalies and eccentricities. Bound 2.3e-16: 1 ulp of a value in
+  // [0.5, 1) (measured when written: 2.2e-16; the pair's norm within 6.7e-16 of 1).
+  std::vector<double> Ms;
+  for (int k = 0; k < 20000; ++k) Ms.push_back(two_pi * k / 20000.0);
+  for (const double m : {0.0, 1e-300, 1e-12, 1e-6, units::pi, std::nextafter(two_pi, 0.0), -1e-17, -1.0, -100.0,
+                         100.0, 1e6})
+    Ms.push_back(m);
+  double worst = 0;
+  for (const double e : {0.0, 0.001111, 0.5, 0.9, 0.99, 0.999999}) {
+    std::vector<double> E(Ms.size()), s(Ms.size()), c(Ms.size()), E_alone(Ms.size());
+    solve_kepler_many(Ms.data(), Ms.size(), e, E.data(), s.data(), c.data());
+    solve_kepler_many(Ms.data(), Ms.size(), e, E_alone.data());  // the same E without the pair asked for
+    for (std::size_t i = 0; i < Ms.size(); ++i) {
+      REQUIRE(E[i] == E_alone[i]);
+      worst = std::max({worst, std::abs(s[i] - std::sin(E[i])), std::abs(c[i] - std::cos(E[i]))});
+    }
+  }
+  INFO("worst " << worst);
+  CHECK(worst <= 2.3e-16);
+}
+
+TEST_CASE("TwoBodyOrbit::at agrees with COE2RV through the true anomaly (the method before)", "[orbit]") {
+  // at() takes cos nu and sin nu from E's (no angle); before (a612fba) it took nu = true_from_eccentric(E) and
+  // libm's cos and sin of nu [V, Alg. 10]. That method here, over 100 000 times of a 25-h span at four
+  // eccentricities: r and v within 4e-15 relative (measured 1.0e-15), nu within 1.8e-15 rad (2 ulp of 2 pi;
+  // measured 8.9e-16), E bit for bit. The performance issue allows 1e-12 relative.
+  double wr = 0, wv = 0, wnu = 0;
+  long E_differ = 0;
+  for (const double e : {0.0, 0.001111, 0.3, 0.35}) {
+    KeplerElements el;
+    el.a = 1.0e7;
+    el.e = e;
+    el.i = 1.7;
+    el.raan = 0.4;
+    el.argp = 2.1;
+    el.anomaly = 5.3;
+    const TwoBodyOrbit orbit(el);
+    const Mat3 D = rot3(-el.raan) * rot1(-el.i) * rot3(-el.argp);
+    const double p = el.a * (1 - e * e), k = std::sqrt(earth::mu / p);
+    for (int j = 0; j < 100000; ++j) {
+      const double t = j * 0.9 + 0.01 * (j % 7);
+      const OrbitState s = orbit.at(t);
+      const double E = solve_kepler(s.M, e);
+      const double nu = true_from_eccentric(E, e);
+      const double cn = std::cos(nu), sn = std::sin(nu), r = p / (1 + e * cn);
+      const Vec3 r_before = D * Vec3(r * cn, r * sn, 0), v_before = D * Vec3(-k * sn, k * (e + cn), 0);
+      wr = std::max(wr, (s.r_i - r_before).norm() / r_before.norm());
+      wv = std::max(wv, (s.v_i - v_before).norm() / v_before.norm());
+      wnu = std::max(wnu, std::abs(angle_diff(s.nu, nu)));
+      if (s.E != E) ++E_differ;
+    }
+  }
+  INFO("r " << wr << ", v " << wv << " relative, nu " << wnu << " rad");
+  CHECK(wr <= 4e-15);
+  CHECK(wv <= 4e-15);
+  CHECK(wnu <= 1.8e-15);
+  CHECK(E_differ == 0);
 }
 
 TEST_CASE("solve_kepler_many and TwoBodyOrbit::at_many give the bits of solve_kepler and at", "[orbit]") {

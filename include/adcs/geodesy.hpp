@@ -27,12 +27,13 @@ Geodetic ecef_to_geodetic(const Vec3& r_e);
 /// What the field model needs of a point, without the longitude's angle: ecef_to_geodetic's latitude and height
 /// (the same bits), the latitude's sine and cosine, and p = hypot(x, y) (the longitude's are y / p and x / p).
 struct GeodeticPoint {
-  double lat = 0, h = 0;           // rad, m: as Geodetic
+  double lat = 0, h = 0;           // rad, m: as Geodetic (lat NaN where not asked for)
   double sin_lat = 0, cos_lat = 1;  // of lat
   double p = 0;                     // m, distance from the polar axis
 };
 GeodeticPoint ecef_to_geodetic_point(const Vec3& r_e);
-/// ecef_to_geodetic_point(r_e[i]) into out[i], i < n, the same bits: each step for the points side by side.
-void ecef_to_geodetic_points(const Vec3* r_e, std::size_t n, GeodeticPoint* out);
+/// ecef_to_geodetic_point(r_e[i]) into out[i], i < n (that is this of one point): each step for the points side
+/// by side. Without `latitude` the angle lat is not computed (NaN); its sine and cosine always are.
+void ecef_to_geodetic_points(const Vec3* r_e, std::size_t n, GeodeticPoint* out, bool latitude = true);
 
 }  // namespace adcs

@@ -36,8 +36,10 @@ struct OrbitState {
 /// Solves M = E - e sin E by Newton with a safe start (converges for 0 <= e < 1, any M). Returns E in [0, 2 pi).
 /// Throws ConfigError if e is outside [0, 1) or M is not finite. The conversions below return [0, 2 pi).
 double solve_kepler(double M, double e);
-/// solve_kepler(M[i], e) into E[i], i < n, the same bits: each step for the n anomalies side by side.
-void solve_kepler_many(const double* M, std::size_t n, double e, double* E);
+/// solve_kepler(M[i], e) into E[i], i < n (solve_kepler is this of one anomaly), and, where the pointers are
+/// given, sin E[i] and cos E[i] as the iteration carried them (within a few ulp of libm's of E[i]).
+void solve_kepler_many(const double* M, std::size_t n, double e, double* E, double* sin_E = nullptr,
+                       double* cos_E = nullptr);
 double true_from_eccentric(double E, double e);
 double eccentric_from_true(double nu, double e);
 double mean_from_eccentric(double E, double e);
@@ -53,7 +55,7 @@ class TwoBodyOrbit {
   /// Validates the elements (throws ConfigError naming the element and the allowed range).
   explicit TwoBodyOrbit(const KeplerElements& el);
   OrbitState at(double t) const;  // t in s since the epoch (finite, else ConfigError)
-  /// at(t[i]) into out[i], i < n, the same bits: each step for the n samples side by side (Environment::at_many).
+  /// at(t[i]) into out[i], i < n (at is this of one time): each step for the n samples side by side.
   void at_many(const double* t, std::size_t n, OrbitState* out) const;
   double mean_motion() const { return n_; }  // rad/s
   double period() const;                     // s
@@ -66,6 +68,8 @@ class TwoBodyOrbit {
   Mat3 D_i_pqw_;    // perifocal -> TEME
   double p_ = 0;    // m, semi-latus rectum a (1 - e^2)
   double k_ = 0;    // m/s, sqrt(mu / p): the perifocal velocity's scale
+  double q_ = 1;    // sqrt(1 - e^2)
+  double b_ = 0;    // m, semi-minor axis a sqrt(1 - e^2)
 };
 
 }  // namespace adcs

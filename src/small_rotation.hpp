@@ -1,0 +1,31 @@
+// small_rotation.hpp — the sine and cosine of an angle carried through a Newton iteration's small steps.
+//
+// A Newton iteration on an angle x (Kepler's E, the geodetic foot point's beta) needs sin x and cos x at every
+// iterate; its steps shrink quadratically (1e-3, 1e-7, 1e-14 rad). Rather than a libm sincos per iterate, the
+// pair is turned by each step d by the angle-addition formulas, with sin d and cos d - 1 by their Taylor series
+// (closed forms: sin d = d - d^3/3! + ..., cos d - 1 = -d^2/2! + ...). For |d| <= 1/64 the first omitted terms,
+// d^9/9! and d^10/10!, are below 1.6e-22 and 2.5e-25, far below the 1.1e-16 ulp of the pair's values, so a turn
+// adds the roundings of its few operations only (about 1 ulp each; tests/test_orbit.cpp and test_geodesy.cpp
+// measure the pair against libm's sin and cos of the converged angle). Beyond 1/64 the caller takes libm's.
+#pragma once
+
+namespace adcs {
+namespace detail {
+
+inline constexpr double small_turn_max = 1.0 / 64.0;  // rad: the largest step turned by series
+
+// (s, c) = (sin x, cos x) becomes (sin(x + d), cos(x + d)) for |d| <= small_turn_max.
+inline void turn_by_small_angle(double& s, double& c, double d) {
+  constexpr double i6 = 1.0 / 6.0, i20 = 1.0 / 20.0, i42 = 1.0 / 42.0;  // 3!, 5!/3!, 7!/5!
+  constexpr double i12 = 1.0 / 12.0, i30 = 1.0 / 30.0, i56 = 1.0 / 56.0;  // 4!/2!, 6!/4!, 8!/6!
+  const double d2 = d * d;
+  const double sd = d * (1.0 - d2 * i6 * (1.0 - d2 * i20 * (1.0 - d2 * i42)));            // sin d
+  const double cm = -0.5 * d2 * (1.0 - d2 * i12 * (1.0 - d2 * i30 * (1.0 - d2 * i56)));   // cos d - 1
+  const double s1 = s + (s * cm + c * sd);
+  const double c1 = c + (c * cm - s * sd);
+  s = s1;
+  c = c1;
+}
+
+}  // namespace detail
+}  // namespace adcs

@@ -93,10 +93,11 @@ void Environment::orbit_and_points(const double* t, std::size_t n, EnvironmentSa
     FieldPoint* fp = fps + i0;
     if (src_->two_body) {
       OrbitState orbit[chunk];
-      src_->two_body->at_many(tc, m, orbit);
+      src_->two_body->at_many(tc, m, orbit, false);  // nu (output-only) left to orbit_with_anomalies
       for (std::size_t i = 0; i < m; ++i) {
         env[i].orbit = orbit[i];
         env[i].anomalies_pending = false;
+        env[i].true_anomaly_pending = true;
       }
     } else {
       double tsince_min[chunk];
@@ -137,9 +138,10 @@ void Environment::sgp4_sample(double t, const Sgp4State& st, EnvironmentSample& 
                          sgp4_error_message(st.error));
   env.orbit.r_i = st.r_i;
   env.orbit.v_i = st.v_i;
-  // the osculating anomalies (output only): complete_anomalies, at once in at(), for output rows in a run
+  // the osculating anomalies (output only): orbit_with_anomalies, at once in at(), for output rows in a run
   env.orbit.nu = env.orbit.E = env.orbit.M = std::numeric_limits<double>::quiet_NaN();
   env.anomalies_pending = true;
+  env.true_anomaly_pending = false;
 }
 
 EnvironmentSample Environment::at(double t) const {
@@ -148,7 +150,8 @@ EnvironmentSample Environment::at(double t) const {
   orbit_and_points(&t, 1, &env, &fp);
   const Vec3 b_n_nT = igrf_.field_ned_nT(fp.year_dec, fp.sin_lat, fp.cos_lat, fp.sin_lon, fp.cos_lon, fp.h);
   complete(t, fp, b_n_nT, env);
-  complete_anomalies(env);
+  env.orbit = orbit_with_anomalies(env);
+  env.anomalies_pending = env.true_anomaly_pending = false;
   return env;
 }
 
@@ -159,10 +162,14 @@ void osculating_anomalies(OrbitState& o) {
   o.M = mean_from_eccentric(o.E, osc.e);
 }
 
-void complete_anomalies(EnvironmentSample& s) {
-  if (!s.anomalies_pending) return;
-  osculating_anomalies(s.orbit);
-  s.anomalies_pending = false;
+OrbitState Environment::orbit_with_anomalies(const EnvironmentSample& s) const {
+  OrbitState o = s.orbit;
+  if (s.anomalies_pending) {
+    osculating_anomalies(o);
+  } else if (s.true_anomaly_pending) {
+    o.nu = true_from_eccentric(o.E, src_->two_body->elements().e);  // TwoBodyOrbit::at's
+  }
+  return o;
 }
 
 void Environment::at_many(const double* t, std::size_t n, EnvironmentSample* out) const {
@@ -418,6 +425,7 @@ void EnvironmentStream::interpolate(long k0, long k1, std::vector<EnvironmentSam
     }
     o.orbit.nu = o.orbit.E = o.orbit.M = nan;
     o.anomalies_pending = true;
+    o.true_anomaly_pending = false;
     o.sun_fraction = env_.shadow(o.orbit.r_i, o.s_i, o.sun_distance);
   }
 }

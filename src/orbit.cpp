@@ -14,12 +14,14 @@
 //   step falls to 1e-15 rad (the ulp of 2 pi is 8.9e-16), leaving |E - e sin E - M| at the rounding level.
 //   sin E and cos E are taken from libm once, at the start, and turned by each step after it (small_rotation.hpp):
 //   the iterates' libm sincos calls were most of a sample's cost. The position and velocity then need no angle:
-//   cos nu and sin nu follow from cos E and sin E [1, Eq. 2-9, 2-10]; nu itself (an output column) is one atan2.
+//   cos nu and sin nu follow from cos E and sin E [1, Eq. 2-9, 2-10]; nu itself (an output column) is
+//   true_from_eccentric(E), where asked (the environment's blocks leave it to the rows that print it).
 #include "adcs/orbit.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "adcs/attitude.hpp"
@@ -200,7 +202,7 @@ OrbitState TwoBodyOrbit::at(double t) const {
   return s;
 }
 
-void TwoBodyOrbit::at_many(const double* t, std::size_t n, OrbitState* out) const {
+void TwoBodyOrbit::at_many(const double* t, std::size_t n, OrbitState* out, bool true_anomaly) const {
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(t[i])) throw ConfigError("orbit: time t = " + num(t[i]) + " s since the epoch must be finite");
     out[i].M = wrap_two_pi(M0_ + n_ * t[i]);  // [2]
@@ -219,7 +221,7 @@ void TwoBodyOrbit::at_many(const double* t, std::size_t n, OrbitState* out) cons
       // position r (cos nu, sin nu) = (a (cos E - e), b sin E), the velocity sqrt(mu / p) (-sin nu, e + cos nu).
       const double den = 1.0 - e * cE[i];
       const double cn = (cE[i] - e) / den, sn = q * sE[i] / den;
-      s.nu = wrap_two_pi(std::atan2(sn, cn));
+      s.nu = true_anomaly ? true_from_eccentric(E[i], e) : std::numeric_limits<double>::quiet_NaN();
       s.r_i = D_i_pqw_ * Vec3(a * (cE[i] - e), b * sE[i], 0.0);
       s.v_i = D_i_pqw_ * Vec3(-k * sn, k * (e + cn), 0.0);
     }

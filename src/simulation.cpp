@@ -131,7 +131,7 @@ DisturbanceEnvironment disturbance_environment(const EnvironmentSample& e0, cons
 }
 
 /// The output row of control sample t (every output_dt).
-Sample make_sample(double t, const EnvironmentSample& env, const Vec4& q, const Mat3& D_b_i, const double* x,
+Sample make_sample(const Environment& environment, double t, const EnvironmentSample& env, const Vec4& q, const Mat3& D_b_i, const double* x,
                    const Vec3& s_b, const Vec3& b_b, const Vec3& tau_applied, const ActuatorCommands& act,
                    const MetricsSample& m, const SensorReadings& y, const Scenario& sc, bool light) {
   Sample s;
@@ -142,8 +142,7 @@ Sample make_sample(double t, const EnvironmentSample& env, const Vec4& q, const 
     s.orbit.v_i.setConstant(nan);
     s.orbit.nu = s.orbit.M = s.orbit.E = nan;
   } else {
-    s.orbit = env.orbit;
-    if (env.anomalies_pending) osculating_anomalies(s.orbit);  // the stream leaves them to the output rows
+    s.orbit = environment.orbit_with_anomalies(env);  // the stream leaves them to the output rows
   }
   s.q_b_i = q;
   s.w_b_bi = Vec3(x[4], x[5], x[6]);
@@ -381,7 +380,7 @@ bool RunLoop::act() {
                          dist.gg, dist.rmd, dist.aero, dist.srp, r.disturbed};
   r.metrics.add(ms);
   if (k % r.out_every == 0 || k == n_steps)
-    r.sink.on_sample(make_sample(t, env, p.q, D_b_i, x, s_b, D_b_i * env.b_i, tau_applied, act, ms, y, sc, r.light));
+    r.sink.on_sample(make_sample(r.environment, t, env, p.q, D_b_i, x, s_b, D_b_i * env.b_i, tau_applied, act, ms, y, sc, r.light));
   if (r.opt.progress && k % r.progress_every == 0)
     r.opt.progress(n_steps ? static_cast<double>(k) / n_steps : 1.0, t, r.opt.progress_user);
   return k != n_steps;

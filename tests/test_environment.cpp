@@ -50,13 +50,13 @@ using namespace simutil;
 namespace {
 const std::string src = SUNSIM_SOURCE_DIR;
 double angle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
-// the stream's sample a (its SGP4 anomalies completed as a run completes them for an output row) against b
-bool same_bits(EnvironmentSample a, const EnvironmentSample& b) {
-  complete_anomalies(a);
+// the stream's sample a (its pending anomalies completed as a run completes them for an output row) against b
+bool same_bits(const Environment& env, EnvironmentSample a, const EnvironmentSample& b) {
+  a.orbit = env.orbit_with_anomalies(a);
   return a.orbit.r_i == b.orbit.r_i && a.orbit.v_i == b.orbit.v_i && a.b_i == b.b_i && a.s_i == b.s_i &&
          a.sun_fraction == b.sun_fraction && a.sun_distance == b.sun_distance && a.density == b.density &&
          a.D_e_i == b.D_e_i &&
-         a.orbit.nu == b.orbit.nu && a.orbit.E == b.orbit.E && a.orbit.M == b.orbit.M && !a.anomalies_pending;
+         a.orbit.nu == b.orbit.nu && a.orbit.E == b.orbit.E && a.orbit.M == b.orbit.M;
 }
 /// Every field's bits (NaN anomalies pending included; not the padding).
 bool same_stored(const EnvironmentSample& a, const EnvironmentSample& b) {
@@ -64,7 +64,8 @@ bool same_stored(const EnvironmentSample& a, const EnvironmentSample& b) {
   return eq(a.orbit.r_i, b.orbit.r_i) && eq(a.orbit.v_i, b.orbit.v_i) && eq(a.orbit.nu, b.orbit.nu) &&
          eq(a.orbit.E, b.orbit.E) && eq(a.orbit.M, b.orbit.M) && eq(a.D_e_i, b.D_e_i) && eq(a.b_i, b.b_i) &&
          eq(a.s_i, b.s_i) && eq(a.sun_distance, b.sun_distance) && eq(a.sun_fraction, b.sun_fraction) &&
-         eq(a.density, b.density) && a.anomalies_pending == b.anomalies_pending;
+         eq(a.density, b.density) && a.anomalies_pending == b.anomalies_pending &&
+         a.true_anomaly_pending == b.true_anomaly_pending;
 }
 }  // namespace
 
@@ -91,7 +92,7 @@ TEST_CASE("the stream is Environment::at bit for bit across its blocks", "[envir
       if (k > 0 && held != (EnvironmentStream::block_start(b) < k)) ++holds_wrong;
       const EnvironmentSample& s = stream.at(k);
       if (held && last && !same_stored(*last, last_copy)) ++stale;
-      if (!same_bits(s, env.at(static_cast<double>(k) * sc.control_dt))) {
+      if (!same_bits(env, s, env.at(static_cast<double>(k) * sc.control_dt))) {
         if (bad++ < 3) UNSCOPED_INFO(name << " (" << overrides.back() << ") differs at k = " << k);
       }
       last = &s;
@@ -255,7 +256,7 @@ TEST_CASE("the interpolated environment stream is within its stated error over a
       const EnvironmentSample& a = stream.at(k);
       const EnvironmentSample x = env.at(static_cast<double>(k) * sc.control_dt);
       if (k % every == 0) {
-        knots_exact += same_bits(a, x);
+        knots_exact += same_bits(env, a, x);
         continue;
       }
       e.b = std::max(e.b, (a.b_i - x.b_i).norm() / units::nT);
@@ -298,7 +299,7 @@ TEST_CASE("the interpolated environment stream is within its stated error over a
     for (const long n : {20L, 40L}) {  // 2 s and 4 s with knots 1 s apart: no quintic stencil
       EnvironmentStream short_run(env, sc.control_dt, n, true, 10);
       long same = 0;
-      for (long k = 0; k <= n; ++k) same += same_bits(short_run.at(k), env.at(static_cast<double>(k) * sc.control_dt));
+      for (long k = 0; k <= n; ++k) same += same_bits(env, short_run.at(k), env.at(static_cast<double>(k) * sc.control_dt));
       CHECK(same == n + 1);
     }
   }

@@ -424,10 +424,11 @@ TEST_CASE("solve_kepler_many's sine and cosine of E are libm's within an ulp", "
 }
 
 TEST_CASE("TwoBodyOrbit::at agrees with COE2RV through the true anomaly (the method before)", "[orbit]") {
-  // at() takes cos nu and sin nu from E's (no angle); before (a612fba) it took nu = true_from_eccentric(E) and
-  // libm's cos and sin of nu [V, Alg. 10]. That method here, over 100 000 times of a 25-h span at four
-  // eccentricities: r and v within 4e-15 relative (measured 1.0e-15), nu within 1.8e-15 rad (2 ulp of 2 pi;
-  // measured 8.9e-16), E bit for bit. The performance issue allows 1e-12 relative.
+  // at() takes cos nu and sin nu from E's (no angle); before (a612fba) it took libm's cos and sin of
+  // nu = true_from_eccentric(E) [V, Alg. 10]. That method here, over 100 000 times of a 25-h span at four
+  // eccentricities: r and v within 4e-15 relative (measured 1.0e-15); nu, still true_from_eccentric(E), and E
+  // within 1.8e-15 rad (2 ulp of 2 pi; E differs from the iteration with libm's sines only in rare last bits,
+  // none here). The performance issue allows 1e-12 relative.
   double wr = 0, wv = 0, wnu = 0;
   long E_differ = 0;
   for (const double e : {0.0, 0.001111, 0.3, 0.35}) {

@@ -42,13 +42,11 @@ struct EnvironmentSample {
   double density = 0;         // kg/m^3, atmospheric density at the satellite (0 unless asked for)
   bool anomalies_pending = false;  // SGP4 in a batch (at_many): orbit.nu, E, M not computed yet (NaN); they are
                                    //   output-only, so the run fills them for its output rows alone
+  bool true_anomaly_pending = false;  // two-body in a batch: orbit.nu alone not computed yet (NaN; E and M are)
 };
 
 /// The osculating anomalies nu, E, M of an orbit state from its r_i, v_i (RV2COE).
 void osculating_anomalies(OrbitState& o);
-/// Fills a sample's osculating anomalies when they are pending (osculating_anomalies: the arithmetic of
-/// Environment::at, so the values are bit for bit those of at()).
-void complete_anomalies(EnvironmentSample& s);
 
 /// What the environment is made of (SI; the config reader fills it).
 struct EnvironmentSettings {
@@ -73,6 +71,10 @@ class Environment {
   /// The environment at t seconds after the epoch. Throws NumericalError with t and the reason when the orbit
   /// source fails (an SGP4 error: the orbit has decayed, ...).
   EnvironmentSample at(double t) const;
+  /// s.orbit with its pending anomalies filled (output-only; at_many leaves them to the rows that print them):
+  /// SGP4's osculating ones from r, v (osculating_anomalies), the two-body true anomaly from E
+  /// (true_from_eccentric); the values are bit for bit those of at().
+  OrbitState orbit_with_anomalies(const EnvironmentSample& s) const;
   /// The environment at t[0], ..., t[n-1]: out[i] = at(t[i]) bit for bit, with the field evaluated several
   /// samples at a time (IgrfModel::field_ned_nT_batch): the orbit and the geodetic points of all the samples
   /// first, then the field, then the rest. Throws as at() does, for the first t that fails.
@@ -135,7 +137,7 @@ class EnvironmentStream {
   /// through the six nearest exact samples (Lagrange; at the ends the first or last six) for the position,
   /// velocity, field, Sun direction and distance, density and D_e_i, and the shadow function evaluated exactly
   /// at the interpolated position and Sun (a constant Sun copied); their anomalies are left pending
-  /// (complete_anomalies). n must then be a whole multiple of `every`; a run shorter than five intervals is exact.
+  /// (orbit_with_anomalies). n must then be a whole multiple of `every`; a run shorter than five intervals is exact.
   /// An orbit that fails (an SGP4 error) is reported at the knot that fails, up to three intervals after the
   /// first control sample that needs it.
   /// Why a quintic: at knots 5 s apart its error is already mostly the exact samples' own rounding jitter (the

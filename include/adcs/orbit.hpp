@@ -55,8 +55,9 @@ class TwoBodyOrbit {
   /// Validates the elements (throws ConfigError naming the element and the allowed range).
   explicit TwoBodyOrbit(const KeplerElements& el);
   OrbitState at(double t) const;  // t in s since the epoch (finite, else ConfigError)
-  /// at(t[i]) into out[i], i < n (at is this of one time): each step for the n samples side by side.
-  void at_many(const double* t, std::size_t n, OrbitState* out) const;
+  /// at(t[i]) into out[i], i < n (at is this of one time): each step for the n samples side by side. Without
+  /// `true_anomaly`, nu is not computed (NaN; it is true_from_eccentric(E, e)).
+  void at_many(const double* t, std::size_t n, OrbitState* out, bool true_anomaly = true) const;
   double mean_motion() const { return n_; }  // rad/s
   double period() const;                     // s
   const KeplerElements& elements() const { return el_; }

@@ -19,6 +19,7 @@
 #include "adcs/orbit.hpp"
 #include "adcs/remainder.hpp"
 #include "adcs/units.hpp"
+#include "small_rotation.hpp"
 
 namespace adcs {
 
@@ -66,6 +67,9 @@ struct Record {
   double aycof = 0, con41 = 0, cc1 = 0, cc4 = 0, cc5 = 0, d2 = 0, d3 = 0, d4 = 0, delmo = 0, eta = 0;
   double argpdot = 0, omgcof = 0, sinmao = 0, t2cof = 0, t3cof = 0, t4cof = 0, t5cof = 0;
   double x1mth2 = 0, x7thm1 = 0, mdot = 0, nodedot = 0, xlcof = 0, xmcof = 0, nodecf = 0;
+  // Near-Earth, where the secular inclination and mean motion stay inclo and no: sin, cos of inclo and
+  // pow(xke / no, 2/3), once (the values the secular step computed at every instant).
+  double sin_inclo = 0, cos_inclo = 1, no_pow_x2o3 = 0;
   // Deep space: lunar-solar periodic coefficients [2, dscom] ...
   double e3 = 0, ee2 = 0, peo = 0, pgho = 0, pho = 0, pinco = 0, plo = 0;
   double se2 = 0, se3 = 0, sgh2 = 0, sgh3 = 0, sgh4 = 0, sh2 = 0, sh3 = 0, si2 = 0, si3 = 0, sl2 = 0, sl3 = 0,
@@ -503,6 +507,7 @@ struct KernelOut {
 struct Phase {  // one instant between the phases
   double t, am, nm, ep, xincp, nodep, sinip, cosip, con41, x1mth2, x7thm1, axnl, aynl, u;
   double eo1, tem5, sineo1, coseo1;
+  double sin_eo1, cos_eo1;  // of eo1, carried through the Newton steps (small_rotation.hpp)
 };
 
 bool secular_and_long_period(const Record& rec, double t, Phase& ph, KernelOut& out) {
@@ -523,14 +528,21 @@ bool secular_and_long_period(const Record& rec, double t, Phase& ph, KernelOut& 
   double templ = rec.t2cof * t2;
   if (!rec.isimp) {
     const double delomg = rec.omgcof * t;
-    const double delmtemp = 1.0 + rec.eta * std::cos(xmdf);
+    double sin_mm = std::sin(xmdf), cos_mm = std::cos(xmdf);
+    const double delmtemp = 1.0 + rec.eta * cos_mm;
     const double delm = rec.xmcof * (delmtemp * delmtemp * delmtemp - rec.delmo);
     const double temp = delomg + delm;
     m.mm = xmdf + temp;
     m.argpm = argpdf - temp;
     const double t3 = t2 * t, t4 = t3 * t;
     tempa = tempa - rec.d2 * t2 - rec.d3 * t3 - rec.d4 * t4;
-    tempe = tempe + rec.bstar * rec.cc5 * (std::sin(m.mm) - rec.sinmao);
+    // sin(mm): xmdf's turned by the small drag term (libm's where it is not small)
+    if (std::abs(temp) <= detail::small_turn_max) {
+      detail::turn_by_small_angle(sin_mm, cos_mm, temp);
+    } else {
+      sin_mm = std::sin(m.mm);
+    }
+    tempe = tempe + rec.bstar * rec.cc5 * (sin_mm - rec.sinmao);
     templ = templ + rec.t3cof * t3 + t4 * (rec.t4cof + t * rec.t5cof);
   }
   if (rec.deep) dspace(rec, t, m);
@@ -539,8 +551,8 @@ bool secular_and_long_period(const Record& rec, double t, Phase& ph, KernelOut& 
     out.error = 2;
     return false;
   }
-  const double am = std::pow(xke / m.nm, x2o3) * tempa * tempa;
-  m.nm = xke / std::pow(am, 1.5);
+  const double am = (rec.deep ? std::pow(xke / m.nm, x2o3) : rec.no_pow_x2o3) * tempa * tempa;
+  m.nm = xke / (am * std::sqrt(am));  // am^1.5
   m.em = m.em - tempe;
   if (m.em >= 1.0 || m.em < -0.001 || am < 0.95) {
     out.error = 1;
@@ -556,7 +568,7 @@ bool secular_and_long_period(const Record& rec, double t, Phase& ph, KernelOut& 
 
   // Lunar-solar periodics.
   double ep = m.em, xincp = m.inclm, argpp = m.argpm, nodep = m.nodem, mp = m.mm;
-  double sinip = std::sin(m.inclm), cosip = std::cos(m.inclm);
+  double sinip = rec.deep ? std::sin(m.inclm) : rec.sin_inclo, cosip = rec.deep ? std::cos(m.inclm) : rec.cos_inclo;
   double aycof = rec.aycof, xlcof = rec.xlcof;
   if (rec.deep) {
     dpper(rec, t, ep, xincp, nodep, argpp, mp);
@@ -600,18 +612,27 @@ bool secular_and_long_period(const Record& rec, double t, Phase& ph, KernelOut& 
   ph.eo1 = ph.u;
   ph.tem5 = 9999.9;
   ph.sineo1 = ph.coseo1 = 0.0;
+  ph.sin_eo1 = std::sin(ph.u);
+  ph.cos_eo1 = std::cos(ph.u);
   return true;
 }
 
-// One Newton step of Kepler's equation (the loop's body).
+// One Newton step of Kepler's equation (the loop's body): sineo1, coseo1 are those of eo1 at the step's start, as
+// in [2]; the pair is then turned by the step for the next (libm's of the new eo1 after a step above 1/64 rad).
 inline void kepler_step(Phase& ph) {
-  ph.sineo1 = std::sin(ph.eo1);
-  ph.coseo1 = std::cos(ph.eo1);
+  ph.sineo1 = ph.sin_eo1;
+  ph.coseo1 = ph.cos_eo1;
   double tem5 = 1.0 - ph.coseo1 * ph.axnl - ph.sineo1 * ph.aynl;
   tem5 = (ph.u - ph.aynl * ph.coseo1 + ph.axnl * ph.sineo1 - ph.eo1) / tem5;
   if (std::abs(tem5) >= 0.95) tem5 = tem5 > 0.0 ? 0.95 : -0.95;
   ph.tem5 = tem5;
   ph.eo1 = ph.eo1 + tem5;
+  if (std::abs(tem5) <= detail::small_turn_max) {
+    detail::turn_by_small_angle(ph.sin_eo1, ph.cos_eo1, tem5);
+  } else {
+    ph.sin_eo1 = std::sin(ph.eo1);
+    ph.cos_eo1 = std::cos(ph.eo1);
+  }
 }
 
 void short_period(const Record& rec, const Phase& ph, KernelOut& out) {
@@ -637,7 +658,6 @@ void short_period(const Record& rec, const Phase& ph, KernelOut& out) {
   double temp = esine / (1.0 + betal);
   const double sinu = am / rl * (sineo1 - aynl - axnl * temp);
   const double cosu = am / rl * (coseo1 - axnl + aynl * temp);
-  double su = std::atan2(sinu, cosu);
   const double sin2u = (cosu + cosu) * sinu;
   const double cos2u = 1.0 - 2.0 * sinu * sinu;
   temp = 1.0 / pl;
@@ -652,16 +672,32 @@ void short_period(const Record& rec, const Phase& ph, KernelOut& out) {
     x7thm1 = 7.0 * cosisq - 1.0;
   }
   const double mrt = rl * (1.0 - 1.5 * temp2 * betal * con41) + 0.5 * temp1 * x1mth2 * cos2u;
-  su = su - 0.25 * temp2 * x7thm1 * sin2u;
+  const double dsu = -0.25 * temp2 * x7thm1 * sin2u;  // su = atan2(sinu, cosu) + dsu
   const double xnode = ph.nodep + 1.5 * temp2 * cosip * sin2u;
-  const double xinc = ph.xincp + 1.5 * temp2 * cosip * sinip * cos2u;
+  const double dinc = 1.5 * temp2 * cosip * sinip * cos2u;  // xinc = xincp + dinc
   const double mvt = rdotl - ph.nm * temp1 * x1mth2 * sin2u / xke;
   const double rvdot = rvdotl + ph.nm * temp1 * (x1mth2 * cos2u + 1.5 * con41) / xke;
 
   // Orientation vectors.
-  const double sinsu = std::sin(su), cossu = std::cos(su);
+  // The sines and cosines of su and xinc: those of the angles they correct, (sinu, cosu) normalised and (sinip,
+  // cosip) = those of xincp, turned by the small corrections (libm's of the angles where one is not small).
+  double sinsu, cossu, sini, cosi;
+  if (std::abs(dsu) <= detail::small_turn_max && std::abs(dinc) <= detail::small_turn_max) {
+    const double ru = std::sqrt(sinu * sinu + cosu * cosu);
+    sinsu = sinu / ru;
+    cossu = cosu / ru;
+    detail::turn_by_small_angle(sinsu, cossu, dsu);
+    sini = sinip;
+    cosi = cosip;
+    detail::turn_by_small_angle(sini, cosi, dinc);
+  } else {
+    const double su = std::atan2(sinu, cosu) + dsu, xinc = ph.xincp + dinc;
+    sinsu = std::sin(su);
+    cossu = std::cos(su);
+    sini = std::sin(xinc);
+    cosi = std::cos(xinc);
+  }
   const double snod = std::sin(xnode), cnod = std::cos(xnode);
-  const double sini = std::sin(xinc), cosi = std::cos(xinc);
   const double xmx = -snod * cosi, xmy = cnod * cosi;
   const double ux = xmx * sinsu + cnod * cossu;
   const double uy = xmy * sinsu + snod * cossu;
@@ -741,6 +777,9 @@ std::shared_ptr<const Record> sgp4init(const Tle& tle) {
   r.no = no_kozai / (1.0 + del);
   const double ao = std::pow(r.xke / r.no, x2o3);
   const double sinio = std::sin(r.inclo);
+  r.no_pow_x2o3 = ao;
+  r.sin_inclo = sinio;
+  r.cos_inclo = std::cos(r.inclo);
   const double po = ao * omeosq;
   const double con42 = 1.0 - 5.0 * cosio2;
   r.con41 = -con42 - cosio2 - cosio2;

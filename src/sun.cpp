@@ -23,9 +23,12 @@ SunVector sun_vector(const JulianDate& jd_utc) {
   const double T = ((jd_utc.day - 2451545.0) + jd_utc.frac) / 36525.0;
   const double lambda_M = 280.460 + 36000.771 * T;        // deg, mean longitude [1, Alg. 29]
   const double M = (357.5291092 + 35999.05034 * T) * deg;  // rad, mean anomaly
-  const double lambda_ecl =
-      (lambda_M + 1.914666471 * std::sin(M) + 0.019994643 * std::sin(2.0 * M)) * deg;  // rad, ecliptic longitude
-  const double dist = 1.000140612 - 0.016708617 * std::cos(M) - 0.000139589 * std::cos(2.0 * M);  // AU
+  // sin 2M and cos 2M by the double-angle formulas from sin M and cos M (one libm call fewer; their terms are
+  // below 0.02 deg and 1.4e-4 AU, so the formulas' roundings are below 1e-17 of the results)
+  const double sM = std::sin(M), cM = std::cos(M);
+  const double s2M = 2.0 * sM * cM, c2M = (cM - sM) * (cM + sM);
+  const double lambda_ecl = (lambda_M + 1.914666471 * sM + 0.019994643 * s2M) * deg;  // rad, ecliptic longitude
+  const double dist = 1.000140612 - 0.016708617 * cM - 0.000139589 * c2M;  // AU
   const double eps = (23.439291 - 0.0130042 * T) * deg;  // rad, obliquity of the ecliptic
   // The ecliptic latitude of the Sun is taken as 0 [1]: the unit vector is exactly unit by construction.
   const double cl = std::cos(lambda_ecl), sl = std::sin(lambda_ecl);

@@ -18,6 +18,8 @@
 //   3. The verification file matches operation mode 'i' ("improved"): [P]'s legacy test of this file builds its
 //      satellites with io.twoline2rv(line1, line2, wgs72), whose default is opsmode='i', and its sgp4init test
 //      passes 'i' explicitly. This port is 'i' only.
+//   3b. The version before its sines were carried (a612fba's states at 5 times of every case, stored): within
+//      1e-13 relative, the same errors; an FNV-1a anchor of 6 633 states' bits.
 //   4. Purity: at_minutes gives bit-identical results whatever the order of calls (forward, backward, random,
 //      repeated), for near-Earth, 12 h resonant and 24 h resonant cases, and from several threads at once.
 //   5. fit_tle: the state of configs/case4000.json (two-body, WGS84 mu) fitted for bstar = 0 and 1e-4 to
@@ -272,12 +274,13 @@ TEST_CASE("at_many_minutes gives the bits of at_minutes and its errors", "[sgp4]
   CHECK(errors > 0);  // the failures were exercised
 }
 
-TEST_CASE("at_minutes keeps the bits of the propagator before its phases", "[sgp4]") {
-  // A regression anchor: propagate() now runs in phases (propagate_many, also for one instant), so the batched
-  // test above compares the new code with itself. This holds it to the one-piece propagator it replaced
-  // (fc2efc2): FNV-1a 64 of the error code and every bit of r and v, every case of SGP4-VER.TLE at -1490 to
-  // 5960 min in steps of 37.25 (6 633 states, 760 of them errors), the value fc2efc2's code gives. The
-  // verification test's 2e-7 km could not see a change in the last bits.
+TEST_CASE("at_minutes keeps its bits (a regression anchor)", "[sgp4]") {
+  // A regression anchor: the batched test above compares the code with itself, and the verification test's
+  // 2e-7 km could not see a change in the last bits. FNV-1a 64 of the error code and every bit of r and v,
+  // every case of SGP4-VER.TLE at -1490 to 5960 min in steps of 37.25 (6 633 states, 760 of them errors). The
+  // value of the commit that carried the Kepler, short-period and secular sines (re-based then, by design: the
+  // test below holds it to the version before); until then fc2efc2's one-piece propagator's, 0x4526322d78dec2c8,
+  // which the phases (propagate_many) kept.
   std::uint64_t h = 0xcbf29ce484222325ULL;
   const auto mix = [&h](const void* p, std::size_t k) {
     const auto* b = static_cast<const unsigned char*>(p);
@@ -300,7 +303,53 @@ TEST_CASE("at_minutes keeps the bits of the propagator before its phases", "[sgp
   }
   CHECK(n == 6633);
   CHECK(errors == 760);
-  CHECK(h == 0x4526322d78dec2c8ULL);
+  CHECK(h == 0x01986f932dac410dULL);
+}
+
+TEST_CASE("SGP4 within 1e-13 of the version before its sines were carried", "[sgp4]") {
+  // The Kepler iteration's sine and cosine turned by its steps, su's and the inclination's by their short-period
+  // corrections, sin(mm) by the drag term, pow(am, 1.5) as am sqrt(am), and near-Earth the constant sin, cos of
+  // inclo and pow(xke / no, 2/3) once (src/sgp4.cpp): against a612fba's states (tests/data/sgp4/
+  // before_a612fba.txt, 17 digits from its `sunsim sgp4`), every element set of SGP4-VER.TLE at 5 of its times,
+  // deep space and resonances included. Bound 1e-13 of |r| and of |v| per state (measured 3.5e-14 and 1.8e-14
+  // over 2 231 states of the verification set when written; 17 digits read back carry 1e-16); the same errors.
+  const std::vector<VerCase> cases = read_cases();
+  std::ifstream in(data_dir + "before_a612fba.txt");
+  REQUIRE(in);
+  std::string line;
+  double worst_r = 0, worst_v = 0;
+  long states = 0, errors = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream row(line);
+    std::size_t k;
+    double t;
+    std::string x;
+    row >> k >> t >> x;
+    REQUIRE(k < cases.size());
+    const Sgp4State s = Sgp4(parse_tle(cases[k].l1, cases[k].l2)).at_minutes(t);
+    if (x == "ERROR") {
+      int code;
+      row >> code;
+      CHECK(s.error == code);
+      ++errors;
+      continue;
+    }
+    double r[3], v[3];
+    r[0] = std::stod(x);
+    row >> r[1] >> r[2] >> v[0] >> v[1] >> v[2];
+    REQUIRE(row);
+    REQUIRE(s.error == 0);
+    const Vec3 rb(r[0], r[1], r[2]), vb(v[0], v[1], v[2]);
+    worst_r = std::max(worst_r, (s.r_i / units::km - rb).norm() / rb.norm());
+    worst_v = std::max(worst_v, (s.v_i / units::km - vb).norm() / vb.norm());
+    ++states;
+  }
+  INFO(states << " states, " << errors << " errors; r " << worst_r << ", v " << worst_v << " relative");
+  CHECK(states + errors == 165);
+  CHECK(errors == 14);
+  CHECK(worst_r <= 1e-13);
+  CHECK(worst_v <= 1e-13);
 }
 
 TEST_CASE("error messages, one line each", "[sgp4]") {

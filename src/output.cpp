@@ -80,6 +80,31 @@ constexpr std::array<const char*, csv_column_count> kColumns = {
       "meas_s_b_x", "meas_s_b_y", "meas_s_b_z", "sun_valid", "meas_w_b_bi_x_rad_s", "meas_w_b_bi_y_rad_s",
       "meas_w_b_bi_z_rad_s", "meas_b_b_x_nT", "meas_b_b_y_nT", "meas_b_b_z_nT", "mode"};
 static_assert(kColumns.back() != nullptr, "csv_column_count exceeds the column names");
+
+// A column's twin: an earlier column of the row that often holds the same value (the ideal sensors' readings are
+// the truth; the disturbance sum is its one torque when only one is on). Where the bits are the same, the twin's
+// text is copied (the text is a function of the bits: the file is the same byte for byte). -1: none.
+constexpr std::array<int, csv_column_count> make_twins() {
+  std::array<int, csv_column_count> t{};
+  for (auto& x : t) x = -1;
+  for (int k = 0; k < 3; ++k) {
+    t[61 + k] = 15 + k;  // meas_s_b_*: s_b_*
+    t[65 + k] = 12 + k;  // meas_w_b_bi_*: w_b_bi_*
+    t[68 + k] = 26 + k;  // meas_b_b_*: b_b_*
+    t[58 + k] = 46 + k;  // tau_dist_*: tau_gg_*
+  }
+  return t;
+}
+constexpr std::array<int, csv_column_count> kTwin = make_twins();
+constexpr bool same_name(const char* a, const char* b) {
+  while (*a && *a == *b) ++a, ++b;
+  return *a == *b;
+}
+static_assert(same_name(kColumns[61], "meas_s_b_x") && same_name(kColumns[15], "s_b_x") &&
+                  same_name(kColumns[65], "meas_w_b_bi_x_rad_s") && same_name(kColumns[12], "w_b_bi_x_rad_s") &&
+                  same_name(kColumns[68], "meas_b_b_x_nT") && same_name(kColumns[26], "b_b_x_nT") &&
+                  same_name(kColumns[58], "tau_dist_x_Nm") && same_name(kColumns[46], "tau_gg_x_Nm"),
+              "the twins' columns moved");
 }  // namespace
 
 const std::array<const char*, csv_column_count>& csv_columns() { return kColumns; }
@@ -229,7 +254,14 @@ void CsvWriter::format_row(std::string& o, const Sample& s) {
     std::uint64_t bits;
     std::memcpy(&bits, &row[c], sizeof bits);
     if (ct.len == 0 || bits != ct.bits) {
-      ct.len = static_cast<unsigned char>(write_shortest(ct.text, row[c]) - ct.text);
+      const int tw = kTwin[c];
+      if (tw >= 0 && column_text_[tw].bits == bits) {  // the twin's text, formatted above in this row
+        const ColumnText& tt = column_text_[tw];
+        std::memcpy(ct.text, tt.text, sizeof ct.text);
+        ct.len = tt.len;
+      } else {
+        ct.len = static_cast<unsigned char>(write_shortest(ct.text, row[c]) - ct.text);
+      }
       ct.bits = bits;
     }
     std::memcpy(p, ct.text, shortest_double_max_chars);  // a fixed size (no call); the line has the room

@@ -5,6 +5,8 @@
 // 3. The CSV header has exactly the column names of the interface, after '#' lines that state the conventions
 //    and the Sun vector.
 // 4. csv_row fills exactly csv_column_count values, one per header name (a sentinel after them stays untouched).
+// 5. The CSV writer's text of every value is std::to_chars's, whether formatted, kept from the row before or copied
+//    from its twin column (rows where the twins hold, miss by an ulp, or hold other columns' bits).
 #include <catch2/catch.hpp>
 #include <charconv>
 #include <cstdio>
@@ -100,4 +102,78 @@ TEST_CASE("csv_row fills one value per column", "[output]") {
     CHECK(row[k] != -12345.0);
   }
   CHECK(row[8] == 1.0);  // q_b_i_w
+}
+
+TEST_CASE("the CSV's text is each value's own, whether formatted, kept from the row before or a twin's", "[output]") {
+  // CsvWriter copies the text of a value with the bits of the row before, and of one with the bits of its twin
+  // column in the row (the ideal sensors' readings are the truth's; the disturbance sum is the gravity gradient
+  // alone). Rows where those hold, where they miss by one ulp, and where the twin holds another column's bits:
+  // every field of the file must be std::to_chars's text of csv_row's value.
+  const std::string d = tmpdir(), p = d + "/t.csv";
+  Scenario sc;
+  sc.name = "t";
+  std::mt19937_64 gen(20261225);
+  std::uniform_real_distribution<double> U(-2.0, 2.0);
+  std::vector<std::vector<double>> expected;
+  {
+    CsvWriter w(p, sc, Vec3(0, 0, 1));
+    Sample s{};
+    s.q_b_i = Vec4(1, 0, 0, 0);
+    for (int k = 0; k < 600; ++k) {
+      s.t = 0.5 * k;
+      const int kind = k % 5;
+      if (kind != 2) {  // kind 2: every value as the row before
+        s.s_b = Vec3(U(gen), U(gen), U(gen));
+        s.w_b_bi = Vec3(U(gen), U(gen), U(gen)) * 1e-3;
+        s.b_b = Vec3(U(gen), U(gen), U(gen)) * 3e-5;
+        s.tau_gg_b = Vec3(U(gen), U(gen), U(gen)) * 1e-5;
+      }
+      s.meas_s_b = s.s_b;
+      s.meas_w_b_bi = s.w_b_bi;
+      s.meas_b_b = s.b_b;
+      if (kind == 1)  // one ulp off the twins
+        for (int j = 0; j < 3; ++j) {
+          s.meas_s_b[j] = std::nextafter(s.s_b[j], 10.0);
+          s.meas_w_b_bi[j] = std::nextafter(s.w_b_bi[j], -10.0);
+          s.meas_b_b[j] = std::nextafter(s.b_b[j], 10.0);
+        }
+      if (kind == 3) s.meas_s_b = Vec3(s.w_b_bi[1], s.b_b[2], s.s_b[0]);  // other columns' bits
+      s.tau_rmd_b = kind == 4 ? Vec3(1e-7, 0, 0) : Vec3(0, 0, 0);  // the sum then not the gravity gradient's
+      std::vector<double> row(csv_column_count);
+      csv_row(s, row.data());
+      expected.push_back(row);
+      w.on_sample(s);
+    }
+    w.commit();
+  }
+  std::ifstream in(p);
+  std::string line;
+  bool header = true;
+  std::size_t r = 0;
+  long fields = 0, wrong = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    REQUIRE(r < expected.size());
+    std::stringstream ss(line);
+    std::string field;
+    for (std::size_t c = 0; c < csv_column_count; ++c) {
+      REQUIRE(std::getline(ss, field, ','));
+      char buf[64];
+      const auto res = std::to_chars(buf, buf + sizeof buf, expected[r][c]);
+      ++fields;
+      if (field != std::string(buf, res.ptr)) {
+        if (wrong++ < 3) UNSCOPED_INFO("row " << r << " column " << csv_columns()[c] << ": " << field);
+      }
+    }
+    ++r;
+  }
+  CHECK(r == expected.size());
+  CHECK(fields == 600L * static_cast<long>(csv_column_count));
+  CHECK(wrong == 0);
+  std::remove(p.c_str());
+  ::rmdir(d.c_str());
 }

@@ -68,7 +68,8 @@ class CsvWriter final : public SampleSink {
 
   /// The last value written in each column and its text: a value with the same bits as the row before (44 % of
   /// the values of a settled 24-h run: the held attitude, the constant Sun, the zero torques) is copied, not
-  /// formatted again. std::to_chars's text is a function of the bits, so the file is the same byte for byte.
+  /// formatted again; nor is one with the bits of its twin column in the row (the ideal sensors' readings, the
+  /// truth's: output.cpp). std::to_chars's text is a function of the bits, so the file is the same byte for byte.
   struct ColumnText {
     std::uint64_t bits = 0;
     unsigned char len = 0;  // 0: nothing cached yet

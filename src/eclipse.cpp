@@ -1,8 +1,8 @@
 // eclipse.cpp — the Earth's shadow function: cylindrical and conical (Montenbruck & Gill 2000, Sec. 3.4.2).
 //
 // References: see eclipse.hpp ([1] Montenbruck & Gill 2000, Sec. 3.4.2; [2] Vallado 2013, Ch. 5).
-// Cost: a few norms and cross products, two asin and one atan2 (conical), plus two acos and one sqrt in the
-//   penumbra only; no allocation. bench/bench_eclipse.cpp (Release, shared 2-core machine): none 2 ns,
+// Cost: a few norms and cross products, two asin and one atan2 (conical; none on the day side, where the value is
+//   1 for certain), plus two acos and one sqrt in the penumbra only; no allocation. bench/bench_eclipse.cpp (Release, shared 2-core machine): none 2 ns,
 //   cylindrical 12 ns, conical 31 ns over a 750 km orbit and 72 ns in the penumbra: 27 ms per simulated day
 //   at 0.1 s.
 #include "adcs/eclipse.hpp"
@@ -71,6 +71,11 @@ double shadow_function(EclipseModel m, const Vec3& r_i, const Vec3& r_sun_i) {
   const Vec3 d = r_sun_i - r_i;  // satellite -> Sun
   const double dn = d.norm();
   if (!(dn > 0.0)) throw ConfigError("shadow_function: the satellite is at the Sun's centre (r_sun_i = r_i)");
+  // The day side, without the angles: with the Sun at or beyond 90 deg from the Earth's centre (r_i . d >= 0,
+  // so the separation c below, an atan2 of a negative or zero x, is >= pi/2 exactly) and both apparent radii
+  // well inside that (the Earth's below 87.44 deg for r > 1.001 R_earth, the Sun's below 0.58 deg for
+  // dn > 100 R_sun, 0.47 au: a + b < pi/2 - 0.034), conical_nu returns 1.0 for certain: the same value.
+  if (r_i.dot(d) >= 0.0 && r > 1.001 * eclipse::earth_radius && dn > 100.0 * eclipse::sun_radius) return 1.0;
   const double a = std::asin(std::min(1.0, eclipse::sun_radius / dn));  // Sun's apparent radius [1]
   const double b = std::asin(std::min(1.0, eclipse::earth_radius / r));  // Earth's apparent radius [1]
   const double c = std::atan2(r_i.cross(d).norm(), -r_i.dot(d));          // separation [1], = acos(...)

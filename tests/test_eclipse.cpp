@@ -8,6 +8,8 @@
 //   4. The circle-overlap area against an independent numerical integration of the overlap of the two discs
 //      (2000 seeded geometries around the shadow's edges, LEO to GEO and beyond the umbra apex).
 //   5. Continuity and monotony through a penumbra crossing (750 km circular orbit, beta = 0, 1e-5 rad steps).
+//   7. The day side's shortcut (1 without the angles): the model's own computation gives 1 at ~95 000 such points,
+//      and a near Sun (0.01 au) that occults day-side points keeps the shortcut off.
 //   6. Durations on a 750 km circular orbit with beta = 0 against closed forms (derivation below): cylindrical
 //      shadow 2 asin(R/r)/n; conical penumbra crossing 2a/n each way (8.9 s); umbra 2(asin(R/r) - a)/n;
 //      the whole shadow (nu < 1) 2(asin(R/r) + a)/n.
@@ -220,4 +222,53 @@ TEST_CASE("shadow durations on a 750 km circular orbit, beta = 0", "[eclipse]") 
   CHECK(std::abs((t_full - t_enter) - 2.0 * a / n) <= 2 * dt + 2e-3);
   CHECK(std::abs(2.0 * a / n - 8.9) <= 0.05);     // the number quoted above
   CHECK(std::abs(2.0 * b / n - 2112.2) <= 0.1);
+}
+
+TEST_CASE("the day side's shortcut gives the conical model's own value", "[eclipse]") {
+  // shadow_function returns 1 without its angles where the Sun is at or beyond 90 deg from the Earth's centre
+  // (r . (r_sun - r) >= 0), r > 1.001 R and the Sun farther than 100 R_sun. Against the model's own computation
+  // written out here ([1]: the apparent radii a, b, the separation c; c >= a + b is no occultation): the
+  // day-side ones of 200 000 seeded points from 1.0011 R to 20 R, half of them within 1e-6 of the r . d = 0 boundary, with the
+  // Sun at 1 au and at 0.5 au: every one is c >= a + b and every value 1. With the Sun at 0.01 au (2 R_sun
+  // away, 27 deg wide) some day-side points are occulted: there the function must not take the shortcut
+  // (its value below 1, as the written-out model's c < a + b says).
+  std::mt19937_64 gen(20261225);
+  std::uniform_real_distribution<double> U(-1.0, 1.0), L(0.0, std::log(20.0 / 1.0011));
+  long day = 0, wrong = 0, full_not_one = 0, near_occulted = 0, near_wrong = 0;
+  for (const double sun_at : {D, 0.5 * D, 0.01 * D}) {
+    const Vec3 rs(sun_at, 0.0, 0.0);
+    const bool far = sun_at > 0.1 * D;
+    for (int k = 0; k < 100000; ++k) {
+      Vec3 u(U(gen), U(gen), U(gen));
+      if (u.norm() < 1e-3) continue;
+      u.normalize();
+      const double r = 1.0011 * R * std::exp(L(gen));
+      Vec3 x = r * u;
+      if (k % 2) {  // onto the boundary r . (rs - r) = 0: the sphere on [0, rs] as diameter, then jitter it
+        const Vec3 c = 0.5 * rs;
+        x = c + (0.5 * rs.norm()) * (x - c).normalized();
+        x *= 1.0 + 1e-6 * U(gen);
+        if (!(x.norm() > 1.001 * R && x.norm() < 20 * R)) continue;
+      }
+      const Vec3 d = rs - x;
+      if (!(x.dot(d) >= 0.0)) continue;
+      const double a = std::asin(std::min(1.0, Rs / d.norm())), b = std::asin(std::min(1.0, R / x.norm()));
+      const double c = std::atan2(x.cross(d).norm(), -x.dot(d));
+      const double nu = shadow_function(EclipseModel::conical, x, rs);
+      if (far) {
+        ++day;
+        if (!(c >= a + b)) ++full_not_one;
+        if (nu != 1.0) ++wrong;
+      } else if (!(c >= a + b)) {
+        ++near_occulted;
+        if (!(nu < 1.0)) ++near_wrong;
+      }
+    }
+  }
+  INFO(day << " day-side points with the Sun far, " << near_occulted << " occulted with it near");
+  CHECK(day > 90000);  // about half of the 200 000 points fall on the day side
+  CHECK(full_not_one == 0);
+  CHECK(wrong == 0);
+  CHECK(near_occulted > 100);
+  CHECK(near_wrong == 0);
 }

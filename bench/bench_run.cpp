@@ -14,7 +14,8 @@
 //   first_step_ms from the start of loading the config to the first control step (the start-up row)
 //   case_cpu_s    one 24-h case as a campaign runs it: no time series (its 1-Hz rows to a campaign's envelope,
 //                 which reads their light part), the environment inline, one thread; CPU s
-//   env_x, real_x the same for case4000_env.json and realistic4000.json, as multiples of case_cpu_s
+//   env_x, real_x the same for case4000_env.json and realistic4000.json, as multiples of the ideal case's: the
+//                 median over the repeats of each one's ratio to the ideal case run just before it
 //   case_interp_cpu_s  case_cpu_s with environment_interval_s = 5 (the interpolated environment of the shipped
 //                 campaigns)
 //   case_group_cpu_s  per case, the shipped campaign's first four cases (campaign_acq4000.json, 24 h: case4000
@@ -255,6 +256,14 @@ int main(int argc, char** argv) {
   std::printf("  %-44s %12.3f\n", "CSV output at 1 Hz, added (s)", csv_s);
   std::printf("  %-44s %12.3f\n", "total: set-up + simulation + CSV (s)", setup_s + median(with_csv));
   const double ci = median(cpu_ideal);
+  // env_x, real_x: the median of each repeat's ratio to the ideal case run right before it in that repeat (the
+  // machine's speed drifts between repeats by more than the ratios' own spread; side by side it cancels)
+  std::vector<double> env_ratio, real_ratio;
+  for (std::size_t i = 0; i < cpu_ideal.size(); ++i) {
+    env_ratio.push_back(cpu_env[i] / cpu_ideal[i]);
+    real_ratio.push_back(cpu_real[i] / cpu_ideal[i]);
+  }
+  const double env_x = median(env_ratio), real_x = median(real_ratio);
   std::printf("  %-44s %12.3f\n", "  its CPU: main thread, without output (s)", median(main_cpu));
   std::printf("  %-44s %12.3f\n", "    environment's other blocks (s)", median(env_cpu));
   std::printf("  %-44s %12.3f\n", "    CSV, added (s)", median(csv_cpu));
@@ -266,8 +275,8 @@ int main(int argc, char** argv) {
   std::printf("  %-44s %12.3f\n", "  with environment_interval_s = 5, wall (s)", median(process_interp));
   std::printf("  %-44s %12.2f\n", "start-up to the first control step (ms)", median(first_step));
   std::printf("  %-44s %12.3f\n", "campaign-style case, CPU, one thread (s)", ci);
-  std::printf("  %-44s %12.2f\n", "  case4000_env.json, multiple of it", median(cpu_env) / ci);
-  std::printf("  %-44s %12.2f\n", "  realistic4000.json, multiple of it", median(cpu_real) / ci);
+  std::printf("  %-44s %12.2f\n", "  case4000_env.json, multiple of it", env_x);
+  std::printf("  %-44s %12.2f\n", "  realistic4000.json, multiple of it", real_x);
   std::printf("  %-44s %12.3f\n", "  with environment_interval_s = 5, CPU (s)", median(cpu_interp));
   std::printf("  %-44s %12.3f\n", "  and in a group of four (SIMD lanes), per case", median(cpu_group));
   std::printf("BENCH igrf_us=%.4f rhs_ns=%.1f step_us=%.3f setup_s=%.4f sim_s=%.3f csv_s=%.3f total_s=%.3f "
@@ -277,8 +286,8 @@ int main(int argc, char** argv) {
               "pace_gadd_s_end=%.3f\n",
               median(igrf_us), median(rhs_ns), sim_s / steps * 1e6, setup_s, sim_s, csv_s,
               setup_s + median(with_csv), median(process), median(process_interp), median(first_step), ci,
-              median(cpu_env) / ci,
-              median(cpu_real) / ci, median(cpu_interp), median(cpu_group), median(cpu_group) / median(cpu_interp),
+              env_x,
+              real_x, median(cpu_interp), median(cpu_group), median(cpu_group) / median(cpu_interp),
               median(main_cpu), median(env_cpu), median(csv_cpu), median(all_cpu), median(floor_cpu), median(over_floor),
               cores, pace_begin, pace_end);
   return 0;

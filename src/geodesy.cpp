@@ -79,7 +79,7 @@ void ecef_to_geodetic_points(const Vec3* r_e, std::size_t n, GeodeticPoint* out,
     const double p = std::hypot(r_e[i].x(), r_e[i].y());
     out[i].p = p;
     const double u = a * r_e[i].z(), v = b * p;
-    const double rho = std::sqrt(u * u + v * v);
+    const double rho = std::sqrt(u * u + v * v);  // (finite squares for |r| below 1e147 m)
     sb[i] = rho > 0.0 ? u / rho : 0.0;
     cb[i] = rho > 0.0 ? v / rho : 1.0;
     going[i] = true;

@@ -12,7 +12,8 @@
 //   that would leave the bracket is replaced by bisection, and the bracket shrinks at every step. This converges
 //   for every 0 <= e < 1 and every M (including e -> 1, M -> 0, where f' -> 1 - e is small); it stops when a
 //   step falls to 1e-15 rad (the ulp of 2 pi is 8.9e-16), leaving |E - e sin E - M| at the rounding level.
-//   sin E and cos E are taken from libm once, at the start, and turned by each step after it (small_rotation.hpp):
+//   sin E and cos E are taken from libm once, at the start, and turned by each step after it (small_rotation.hpp;
+//   for e < 0.5, libm at every iterate above):
 //   the iterates' libm sincos calls were most of a sample's cost. The position and velocity then need no angle:
 //   cos nu and sin nu follow from cos E and sin E [1, Eq. 2-9, 2-10]; nu itself (an output column) is
 //   true_from_eccentric(E), where asked (the environment's blocks leave it to the rows that print it).
@@ -105,7 +106,11 @@ void solve_kepler_many(const double* M_in, std::size_t n, double e, double* E_ou
     going[i] = true;
   }
   // Newton [1, Alg. 2], kept in the bracket (bisection when a step would leave it); sin E and cos E turned by each
-  // step (small_rotation.hpp), libm's after a bisection or a step above 1/64 rad.
+  // step (small_rotation.hpp), libm's after a bisection or a step above 1/64 rad. Only for e < 0.5: a turn adds
+  // about an ulp to the pair, which moves the iteration's fixed point by e ulp / (1 - e cos E), below the 1e-15
+  // stop for e < 0.5 but not as e -> 1 (at 0.9999 the stop was never met: 100 iterations, E 10x less accurate),
+  // so a more eccentric orbit takes libm's sine and cosine at every iterate, as before.
+  const bool turn = e < 0.5;
   constexpr int max_iterations = 100;
   for (int k = 0; k < max_iterations; ++k) {
     bool any = false;
@@ -129,7 +134,7 @@ void solve_kepler_many(const double* M_in, std::size_t n, double e, double* E_ou
       }
       const double step = E_next - E[i];
       E[i] = E_next;
-      if (fresh || !(std::abs(step) <= detail::small_turn_max)) {
+      if (fresh || !turn || !(std::abs(step) <= detail::small_turn_max)) {
         s[i] = std::sin(E[i]);
         c[i] = std::cos(E[i]);
       } else {

@@ -8,11 +8,11 @@
 //   4. The circle-overlap area against an independent numerical integration of the overlap of the two discs
 //      (2000 seeded geometries around the shadow's edges, LEO to GEO and beyond the umbra apex).
 //   5. Continuity and monotony through a penumbra crossing (750 km circular orbit, beta = 0, 1e-5 rad steps).
-//   7. The day side's shortcut (1 without the angles): the model's own computation gives 1 at ~95 000 such points,
-//      and a near Sun (0.01 au) that occults day-side points keeps the shortcut off.
 //   6. Durations on a 750 km circular orbit with beta = 0 against closed forms (derivation below): cylindrical
 //      shadow 2 asin(R/r)/n; conical penumbra crossing 2a/n each way (8.9 s); umbra 2(asin(R/r) - a)/n;
 //      the whole shadow (nu < 1) 2(asin(R/r) + a)/n.
+//   7. The day side's shortcut (1 without the angles): the model's own computation gives 1 at ~95 000 such points,
+//      and a near Sun (0.01 au) that occults day-side points keeps the shortcut off.
 // Sources: the closed forms are derived here from the definitions of [1] (Montenbruck & Gill 2000, Sec. 3.4.2):
 //   with the Sun far away, a satellite at geocentric angle phi from the anti-Sun axis sees the Earth's centre at
 //   the separation c = phi - delta from the Sun, where delta = r sin(phi) / D (<= 4.8e-5 rad at 750 km) is the

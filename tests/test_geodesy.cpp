@@ -122,8 +122,10 @@ TEST_CASE("ECEF -> geodetic -> ECEF round trips over directions and radii", "[ge
 }
 
 TEST_CASE("ecef_to_geodetic_point gives the bits of ecef_to_geodetic and the sines of its latitude", "[geodesy]") {
-  // lat, h and p bit for bit; sin_lat and cos_lat (a sin beta, b cos beta normalised, no trigonometry) within
-  // 2.3e-16 of libm's of lat: 1 ulp of a value in [0.5, 1) (measured when written: 2.2e-16).
+  // lat, h and p bit for bit (both are ecef_to_geodetic_points now: this holds the two wrappers to it; the next
+  // test holds the method to the one before); sin_lat and cos_lat (a sin beta, b cos beta normalised, no
+  // trigonometry) within 2.3e-16 absolute of libm's of lat, 1 ulp of a value in [0.5, 1) (measured when written:
+  // 2.2e-16).
   long differ = 0, n = 0;
   double worst = 0;
   const auto check = [&](const Vec3& r) {

@@ -17,8 +17,9 @@
 //      documented errors with exit code 3.
 //  10. The sign of sin M equals that of M <= pi over [0, 2 pi) (solve_kepler's start without a sine): a grid and
 //      the 200 000 doubles on each side of 0, pi and 2 pi.
-//  11. solve_kepler_many's carried sin E, cos E within 1 ulp of libm's; at() against COE2RV through nu and
-//      libm's cos nu, sin nu (the method before): r, v within 4e-15 relative.
+//  11. solve_kepler_many's carried sin E, cos E within 2.3e-16 of libm's; solve_kepler against the iteration with
+//      libm's sines at every step (the method before, in the test): 3 ulp below e = 0.5, the same bits above; at()
+//      against COE2RV through that E, nu and libm's cos nu, sin nu: r, v within 6e-15 relative.
 // Sources:
 //   [A] The assignment (../shared/spec/assignment-cmc-233-4.pt.md): epoch 2020-06-04 11:00:00 UTC,
 //       a = 7130.982 km, e = 0.001111, i = 98.405 deg, RAAN = 230.297 deg, argp = 90 deg, true anomaly 305 deg;
@@ -423,14 +424,65 @@ TEST_CASE("solve_kepler_many's sine and cosine of E are libm's within an ulp", "
   CHECK(worst <= 2.3e-16);
 }
 
+namespace {
+// The version before (a612fba's solve_kepler): the same bracketed Newton iteration from Danby's start with libm's
+// sine and cosine of every iterate.
+double previous_kepler(double M_in, double e) {
+  double M = std::fmod(M_in, two_pi);
+  if (M < 0) M += two_pi;
+  if (e == 0.0) return M;
+  double lo = M - e, hi = M + e;
+  double E = M + 0.85 * e * (M <= units::pi ? 1.0 : -1.0);
+  if (!(E > lo && E < hi)) E = 0.5 * (lo + hi);
+  for (int k = 0; k < 100; ++k) {
+    const double f = E - e * std::sin(E) - M;
+    if (f == 0.0) break;
+    if (f > 0.0) {
+      hi = E;
+    } else {
+      lo = E;
+    }
+    double E_next = E - f / (1.0 - e * std::cos(E));
+    if (!(E_next > lo && E_next < hi)) E_next = 0.5 * (lo + hi);
+    const double step = E_next - E;
+    E = E_next;
+    if (std::abs(step) <= 1e-15 || hi - lo <= 1e-15) break;
+  }
+  E = std::fmod(E, two_pi);
+  return E < 0 ? E + two_pi : E;
+}
+}  // namespace
+
+TEST_CASE("solve_kepler against the iteration that took libm's sines at every step (the method before)", "[orbit]") {
+  // e < 0.5 carries the sine and cosine through the steps: E within 2.7e-15 rad (3 ulp of 2 pi; measured
+  // 1.8e-15). e >= 0.5 takes libm's at every iterate, as before: the same bits (the carried pair's ulps, divided by
+  // 1 - e cos E, would keep a near-parabolic iteration from its 1e-15 stop). 20 000 anomalies at each e.
+  double worst = 0;
+  long differ_high = 0;
+  for (const double e : {0.001111, 0.1, 0.3, 0.49, 0.5, 0.9, 0.99, 0.9999, 0.999999}) {
+    for (int k = 0; k < 20000; ++k) {
+      const double M = two_pi * (k + 0.37) / 20000.0;
+      const double E = solve_kepler(M, e), E0 = previous_kepler(M, e);
+      if (e < 0.5) {
+        worst = std::max(worst, std::abs(std::remainder(E - E0, two_pi)));
+      } else if (std::memcmp(&E, &E0, sizeof E) != 0) {
+        ++differ_high;
+      }
+    }
+  }
+  INFO("e < 0.5: worst " << worst << " rad");
+  CHECK(worst <= 2.7e-15);
+  CHECK(worst > 0.0);  // (the carried pair is not libm's: were the two the same code this would not measure it)
+  CHECK(differ_high == 0);
+}
+
 TEST_CASE("TwoBodyOrbit::at agrees with COE2RV through the true anomaly (the method before)", "[orbit]") {
   // at() takes cos nu and sin nu from E's (no angle); before (a612fba) it took libm's cos and sin of
-  // nu = true_from_eccentric(E) [V, Alg. 10]. That method here, over 100 000 times of a 25-h span at four
-  // eccentricities: r and v within 4e-15 relative (measured 1.0e-15); nu, still true_from_eccentric(E), and E
-  // within 1.8e-15 rad (2 ulp of 2 pi; E differs from the iteration with libm's sines only in rare last bits,
-  // none here). The performance issue allows 1e-12 relative.
+  // nu = true_from_eccentric(E) [V, Alg. 10], with E from the iteration above. That method here, over 100 000
+  // times of a 25-h span at four eccentricities: r and v within 6e-15 relative (3x the 1.9e-15 and 2.0e-15
+  // measured when written), nu within 2.7e-15 rad (3 ulp of 2 pi; measured 1.8e-15, all of it E's). The
+  // performance issue allows 1e-12 relative.
   double wr = 0, wv = 0, wnu = 0;
-  long E_differ = 0;
   for (const double e : {0.0, 0.001111, 0.3, 0.35}) {
     KeplerElements el;
     el.a = 1.0e7;
@@ -445,21 +497,19 @@ TEST_CASE("TwoBodyOrbit::at agrees with COE2RV through the true anomaly (the met
     for (int j = 0; j < 100000; ++j) {
       const double t = j * 0.9 + 0.01 * (j % 7);
       const OrbitState s = orbit.at(t);
-      const double E = solve_kepler(s.M, e);
+      const double E = previous_kepler(s.M, e);
       const double nu = true_from_eccentric(E, e);
       const double cn = std::cos(nu), sn = std::sin(nu), r = p / (1 + e * cn);
       const Vec3 r_before = D * Vec3(r * cn, r * sn, 0), v_before = D * Vec3(-k * sn, k * (e + cn), 0);
       wr = std::max(wr, (s.r_i - r_before).norm() / r_before.norm());
       wv = std::max(wv, (s.v_i - v_before).norm() / v_before.norm());
       wnu = std::max(wnu, std::abs(angle_diff(s.nu, nu)));
-      if (s.E != E) ++E_differ;
     }
   }
   INFO("r " << wr << ", v " << wv << " relative, nu " << wnu << " rad");
-  CHECK(wr <= 4e-15);
-  CHECK(wv <= 4e-15);
-  CHECK(wnu <= 1.8e-15);
-  CHECK(E_differ == 0);
+  CHECK(wr <= 6e-15);
+  CHECK(wv <= 6e-15);
+  CHECK(wnu <= 2.7e-15);
 }
 
 TEST_CASE("solve_kepler_many and TwoBodyOrbit::at_many give the bits of solve_kepler and at", "[orbit]") {

@@ -75,7 +75,8 @@ class Environment {
   /// SGP4's osculating ones from r, v (osculating_anomalies), the two-body true anomaly from E
   /// (true_from_eccentric); the values are bit for bit those of at().
   OrbitState orbit_with_anomalies(const EnvironmentSample& s) const;
-  /// The environment at t[0], ..., t[n-1]: out[i] = at(t[i]) bit for bit, with the field evaluated several
+  /// The environment at t[0], ..., t[n-1]: out[i] = at(t[i]) bit for bit (the output-only anomalies left pending,
+  /// NaN: orbit_with_anomalies gives at()'s), with the field evaluated several
   /// samples at a time (IgrfModel::field_ned_nT_batch): the orbit and the geodetic points of all the samples
   /// first, then the field, then the rest. Throws as at() does, for the first t that fails.
   void at_many(const double* t, std::size_t n, EnvironmentSample* out) const;

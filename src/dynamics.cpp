@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
+#include <cstring>
 
 #include "adcs/attitude.hpp"
 #include "adcs/error.hpp"
@@ -56,7 +57,8 @@ Rates body_rates(const BodyParams& p, const HeldInputs& u, double t, const doubl
 // matrix times a vector as ((a0 + a1) + a2) in rows 0 and 1 (one pair) and a0 + (a1 + a2) in row 2 (the scalar
 // tail's halving reduction); a dot product of 3-vectors ((a0 + a1) + a2); q* v as v + w uv + u x uv, uv = 2 u x v.
 namespace {
-void gyrostat_rhs_plain(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot) {
+// c = the normalised conjugate of x's quaternion and b_b = D_b_i b_i(t), as body_rates forms them.
+inline void frame(const HeldInputs& u, double t, const double* x, double c[4], double b_b[3]) {
   const double qw = x[0], qx = x[1], qy = x[2], qz = x[3];
   const double qn = std::sqrt((qx * qx + qz * qz) + (qy * qy + qw * qw));
   const double cw = qw / qn, cx = -(qx / qn), cy = -(qy / qn), cz = -(qz / qn);  // the normalised conjugate
@@ -67,14 +69,31 @@ void gyrostat_rhs_plain(const BodyParams& p, const HeldInputs& u, double t, cons
   ux += ux;
   uy += uy;
   uz += uz;
-  const double bx = (vx + cw * ux) + (cy * uz - cz * uy), by = (vy + cw * uy) + (cz * ux - cx * uz),
-               bz = (vz + cw * uz) + (cx * uy - cy * ux);  // b_b = D_b_i b_i
+  b_b[0] = (vx + cw * ux) + (cy * uz - cz * uy);  // b_b = D_b_i b_i
+  b_b[1] = (vy + cw * uy) + (cz * ux - cx * uz);
+  b_b[2] = (vz + cw * uz) + (cx * uy - cy * ux);
+  c[0] = cw;
+  c[1] = cx;
+  c[2] = cy;
+  c[3] = cz;
+}
+
+void gyrostat_rhs_plain(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot) {
+  const double qw = x[0], qx = x[1], qy = x[2], qz = x[3];
+  double c[4], b_b[3];
+  frame(u, t, x, c, b_b);
+  const double bx = b_b[0], by = b_b[1], bz = b_b[2];
   const double mx = u.m_mtq_b[0], my = u.m_mtq_b[1], mz = u.m_mtq_b[2];
   double tx = my * bz - mz * by, ty = mz * bx - mx * bz, tz = mx * by - my * bx;  // m x b_b
   if (u.dist) {  // + the disturbance torques (body_rates' tau_mtq += disturbance_torques(...).sum())
-    const double c[4] = {cw, cx, cy, cz}, b_b[3] = {bx, by, bz};
     double d[3];
-    disturbance_torque_sum(*u.dist, *u.J_b, c, b_b, u.dist_env, dt, d);
+    if (held_disturbance_applies(u, t, x)) {  // RK4's first stage: the loop's own evaluation, the same bits
+      d[0] = u.dist0[0];
+      d[1] = u.dist0[1];
+      d[2] = u.dist0[2];
+    } else {
+      disturbance_torque_sum(*u.dist, *u.J_b, c, b_b, u.dist_env, t - u.t0, d);
+    }
     tx += d[0];
     ty += d[1];
     tz += d[2];
@@ -105,6 +124,14 @@ void gyrostat_rhs_plain(const BodyParams& p, const HeldInputs& u, double t, cons
   xdot[9] = (mask & 4) ? 0.0 : fz / p.J_rw - az;
 }
 }  // namespace
+
+void disturbance_frame(const HeldInputs& u, double t, const double* x, double c[4], double b_b[3]) {
+  frame(u, t, x, c, b_b);
+}
+
+bool held_disturbance_applies(const HeldInputs& u, double t, const double* x) {
+  return u.dist0_valid && t == u.t0 && std::memcmp(x, u.dist0_q, sizeof u.dist0_q) == 0;
+}
 
 void gyrostat_rhs_eigen(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot) {
   const Rates r = body_rates(p, u, t, x);

@@ -33,7 +33,13 @@ Rates body_rates(const BodyParams& p, const WheelImperfections& wi, const HeldIn
   if (u.dist) {  // disturbance_torques(*u.dist, *u.J_b, q.normalized(), b_b, u.dist_env, t - u.t0).sum()
     const double c[4] = {q_to_b.w(), q_to_b.x(), q_to_b.y(), q_to_b.z()};
     double d[3];
-    disturbance_torque_sum(*u.dist, *u.J_b, c, b_b.data(), u.dist_env, t - u.t0, d);
+    if (held_disturbance_applies(u, t, x)) {  // RK4's first stage: the loop's own evaluation, the same bits
+      d[0] = u.dist0[0];
+      d[1] = u.dist0[1];
+      d[2] = u.dist0[2];
+    } else {
+      disturbance_torque_sum(*u.dist, *u.J_b, c, b_b.data(), u.dist_env, t - u.t0, d);
+    }
     tau_ext += Vec3(d[0], d[1], d[2]);
   }
   const Mat3& A = wi.axes;

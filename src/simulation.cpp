@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 
@@ -360,16 +361,22 @@ bool RunLoop::act() {
     u.dist = &sc.disturbances;
     u.J_b = &sc.J_b;
     u.dist_env = disturbance_environment(env, *p.env_next, rate);
-    // disturbance_torques(sc.disturbances, sc.J_b, quat_from_wxyz(p.q), D_b_i * env.b_i, u.dist_env, 0), in scalars
-    const Quat q_to_b = quat_from_wxyz(p.q).conjugate();
-    const double c[4] = {q_to_b.w(), q_to_b.x(), q_to_b.y(), q_to_b.z()};
-    const Vec3 b_b = D_b_i * env.b_i;
+    // disturbance_torques(sc.disturbances, sc.J_b, q_b_i, D_b_i b_i, u.dist_env, 0), in scalars, with the inputs
+    // the plant's right-hand side forms from the state at t (disturbance_frame): their sum is then the one RK4's
+    // first stage needs, and it is handed over (dist0) rather than evaluated again
+    u.t0 = t;  // (hold() sets it too)
+    double c[4], b_b[3];
+    disturbance_frame(u, t, x, c, b_b);
     DisturbanceParts parts;
-    disturbance_torque_parts(sc.disturbances, sc.J_b, c, b_b.data(), u.dist_env, 0, parts);
+    disturbance_torque_parts(sc.disturbances, sc.J_b, c, b_b, u.dist_env, 0, parts);
     dist.gg = Vec3(parts.gg[0], parts.gg[1], parts.gg[2]);
     dist.rmd = Vec3(parts.rmd[0], parts.rmd[1], parts.rmd[2]);
     dist.aero = Vec3(parts.aero[0], parts.aero[1], parts.aero[2]);
     dist.srp = Vec3(parts.srp[0], parts.srp[1], parts.srp[2]);
+    for (int j = 0; j < 3; ++j)  // disturbance_torque_sum's sum
+      u.dist0[j] = ((parts.gg[j] + parts.rmd[j]) + parts.aero[j]) + parts.srp[j];
+    std::memcpy(u.dist0_q, x, sizeof u.dist0_q);
+    u.dist0_valid = true;
     u.tau_ext_bound = dist.sum().norm();
   }
   r.plant.hold(t, x, u, b_i_next);

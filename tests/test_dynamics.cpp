@@ -13,6 +13,9 @@
 //    statement of the same equations (gyrostat_rhs_eigen, what the regression references were made with) over
 //    200 000 random states, inputs and inertias, every clamp pattern, non-unit quaternions included: no tolerance.
 //    The same with every disturbance torque on (100 000 states): the plants' path for the environment's runs.
+// 8. The held disturbance sum (HeldInputs::dist0, the run loop's evaluation at the period's start): the scalar and
+//    general right-hand sides give the same bits with it at (t0, x), take it there (a poisoned sum shows), and
+//    nowhere else (t0 + 0.05 s, a quaternion one ulp away): 20 000 random cases each.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -21,6 +24,8 @@
 
 #include "adcs/attitude.hpp"
 #include "adcs/dynamics.hpp"
+#include "adcs/gyrostat_general.hpp"
+#include "adcs/wheel_model.hpp"
 #include "adcs/integrator.hpp"
 
 using namespace adcs;
@@ -239,4 +244,85 @@ TEST_CASE("the scalar right-hand side with disturbance torques gives the bits of
   const long differing = rhs_differing(43, 100, &dist, states);
   INFO(differing << " of " << states << " states differ in at least one bit");
   CHECK(differing == 0);
+}
+
+TEST_CASE("the right-hand side takes the held disturbance sum at t0 and its state alone, with the same bits", "[dynamics]") {
+  // The run loop evaluates the disturbance torques at the period's start from the state (disturbance_frame, the
+  // right-hand side's own inputs) and hands their sum over (HeldInputs::dist0); RK4's first stage, at t0 and that
+  // state, takes it instead of evaluating them again. Over 20 000 random bodies, states, inputs and environments
+  // (every torque on), scalar and general right-hand sides: at (t0, x) the held sum gives the bits of the
+  // evaluation; a poisoned sum (1 N m) shows it is taken there, and not at t0 + 0.05 s, nor for a quaternion one
+  // ulp away.
+  DisturbanceParams dist;
+  dist.gravity_gradient = dist.residual_dipole = dist.srp = dist.aero.enabled = true;
+  dist.rmd.m_b = Vec3(0.02, -0.01, 0.03);
+  dist.faces = box_faces(Vec3(0.6, 0.8, 1.0), Vec3(0.02, -0.01, 0.05), 0.6, 0.3, 0.1);
+  std::mt19937_64 rng(44);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const auto v3 = [&](double scale) -> Vec3 { return Vec3(n01(rng), n01(rng), n01(rng)) * scale; };
+  const WheelImperfections wi;  // the general right-hand side with ideal wheels
+  long states = 0, same_at_t0 = 0, poison_taken = 0, poison_elsewhere = 0;
+  for (int i = 0; i < 20000; ++i) {
+    Mat3 A;
+    for (int j = 0; j < 9; ++j) A.data()[j] = n01(rng);
+    const Mat3 J = A * A.transpose() * 50.0 + 300.0 * Mat3::Identity();
+    const BodyParams p(J, 0.01 + 0.01 * std::fabs(n01(rng)));
+    HeldInputs u;
+    u.tau_rw_b = v3(0.05);
+    u.m_mtq_b = v3(20.0);
+    u.b_i = v3(3e-5);
+    u.b_i_rate = v3(5e-8);
+    u.t0 = 1e4 * std::fabs(n01(rng));
+    u.clamp_mask = i % 8;
+    u.dist = &dist;
+    u.J_b = &J;
+    u.dist_env.r_i = v3(1.0).normalized() * 7.0e6;
+    u.dist_env.r_i_rate = v3(4.3e3);
+    u.dist_env.v_rel_i = v3(4.3e3);
+    u.dist_env.density = 1e-11;
+    u.dist_env.s_i = v3(1.0).normalized();
+    u.dist_env.pressure = 4.56e-6;
+    double x[10];
+    for (double& xi : x) xi = n01(rng);
+    for (int k = 7; k < 10; ++k) x[k] *= 500.0;
+    HeldInputs held = u;
+    double c[4], b_b[3];
+    disturbance_frame(held, u.t0, x, c, b_b);
+    disturbance_torque_sum(dist, J, c, b_b, u.dist_env, 0.0, held.dist0);
+    std::memcpy(held.dist0_q, x, sizeof held.dist0_q);
+    held.dist0_valid = true;
+    HeldInputs poisoned = held;
+    poisoned.dist0[0] = poisoned.dist0[1] = poisoned.dist0[2] = 1.0;
+    double x_ulp[10];
+    std::memcpy(x_ulp, x, sizeof x);
+    x_ulp[1] = std::nextafter(x[1], 10.0);
+    for (int general = 0; general < 2; ++general) {
+      const auto rhs = [&](const HeldInputs& in, double t, const double* s, double* out) {
+        if (general) {
+          gyrostat_rhs_general(p, wi, in, t, s, out);
+        } else {
+          gyrostat_rhs(p, in, t, s, out);
+        }
+      };
+      double a[10], b[10];
+      ++states;
+      rhs(u, u.t0, x, a);
+      rhs(held, u.t0, x, b);
+      same_at_t0 += std::memcmp(a, b, sizeof a) == 0;
+      rhs(poisoned, u.t0, x, b);
+      poison_taken += std::memcmp(a, b, sizeof a) != 0;
+      const double t1 = u.t0 + 0.05;
+      rhs(u, t1, x, a);
+      rhs(poisoned, t1, x, b);
+      poison_elsewhere += std::memcmp(a, b, sizeof a) != 0;
+      rhs(u, u.t0, x_ulp, a);
+      rhs(poisoned, u.t0, x_ulp, b);
+      poison_elsewhere += std::memcmp(a, b, sizeof a) != 0;
+    }
+  }
+  INFO(states << " states: the same at t0 " << same_at_t0 << ", poison taken " << poison_taken << ", elsewhere "
+              << poison_elsewhere);
+  CHECK(same_at_t0 == states);
+  CHECK(poison_taken == states);
+  CHECK(poison_elsewhere == 0);
 }

@@ -50,8 +50,21 @@ struct HeldInputs {
   const DisturbanceParams* dist = nullptr;  // the disturbance torques (null: none, the assignment)
   const Mat3* J_b = nullptr;                // the inertia they need (gravity gradient)
   DisturbanceEnvironment dist_env;          // their environment over the segment
+  // Their sum at t0 for the state whose quaternion has the bits of dist0_q, as the right-hand side computes it
+  // (disturbance_frame, then disturbance_torque_sum's arithmetic): the run loop evaluates them there anyway (its
+  // record and the event bound), and RK4's first stage, at the same instant and state, takes them from here, the
+  // same bits. The right-hand side uses it only at t == t0 and a quaternion of those bits.
+  bool dist0_valid = false;
+  double dist0_q[4] = {0, 0, 0, 0};
+  double dist0[3] = {0, 0, 0};
   Vec3 b_i_at(double t) const { return b_i + (t - t0) * b_i_rate; }
 };
+
+/// The disturbance torques' inputs as the right-hand side forms them from the state x at time t: c, the state's
+/// quaternion normalised and conjugated (it rotates inertial components into body ones), and b_b = D_b_i b_i(t).
+void disturbance_frame(const HeldInputs& u, double t, const double* x, double c[4], double b_b[3]);
+/// Whether u's held disturbance sum (dist0) applies to (t, x): t == t0 and x's quaternion has dist0_q's bits.
+bool held_disturbance_applies(const HeldInputs& u, double t, const double* x);
 
 /// The right-hand side at time t. Assumes a finite state; q need not be exactly unit (it is normalised).
 void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot);

@@ -181,41 +181,53 @@ TEST_CASE("the attitude part of the right-hand side is the quaternion kinematics
 }
 
 namespace {
+/// A random inertia (positive definite, 300-~500 kg m^2) as the right-hand-side tests draw them.
+Mat3 random_inertia(std::mt19937_64& rng, std::normal_distribution<double>& n01) {
+  Mat3 A;
+  for (int i = 0; i < 9; ++i) A.data()[i] = n01(rng);
+  return A * A.transpose() * 50.0 + 300.0 * Mat3::Identity();
+}
+
+/// Random held inputs (every field a period reads; with `dist` the disturbances' environment too) and state:
+/// wheel speeds of hundreds of rad/s, t0 up to ~1e4 s, clamp pattern i % 8.
+void random_inputs(std::mt19937_64& rng, std::normal_distribution<double>& n01, int i, const DisturbanceParams* dist,
+                   const Mat3& J, HeldInputs& u, double x[10]) {
+  const auto v3 = [&](double scale) -> Vec3 { return Vec3(n01(rng), n01(rng), n01(rng)) * scale; };
+  u.tau_rw_b = v3(0.05);
+  u.m_mtq_b = v3(20.0);
+  u.b_i = v3(3e-5);
+  u.b_i_rate = v3(5e-8);
+  u.t0 = 1e4 * std::fabs(n01(rng));
+  u.clamp_mask = i % 8;
+  if (dist) {
+    u.dist = dist;
+    u.J_b = &J;
+    u.dist_env.r_i = v3(1.0).normalized() * 7.0e6;
+    u.dist_env.r_i_rate = v3(4.3e3);
+    u.dist_env.v_rel_i = v3(4.3e3);
+    u.dist_env.density = 1e-11;
+    u.dist_env.s_i = v3(1.0).normalized();
+    u.dist_env.pressure = 4.56e-6;
+  }
+  for (int k = 0; k < 10; ++k) x[k] = n01(rng);
+  for (int k = 7; k < 10; ++k) x[k] *= 500.0;
+}
+
 /// gyrostat_rhs against gyrostat_rhs_eigen over `bodies` random inertias of 1000 random states and inputs each,
 /// every clamp pattern (with `dist`, every disturbance torque's environment random too): the states whose
 /// right-hand sides differ in at least one bit, of `states`.
 long rhs_differing(std::uint64_t seed, int bodies, const DisturbanceParams* dist, long& states) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
-  const auto v3 = [&](double scale) -> Vec3 { return Vec3(n01(rng), n01(rng), n01(rng)) * scale; };
   long differing = 0;
   states = 0;
   for (int body = 0; body < bodies; ++body) {
-    Mat3 A;
-    for (int i = 0; i < 9; ++i) A.data()[i] = n01(rng);
-    const Mat3 J = A * A.transpose() * 50.0 + 300.0 * Mat3::Identity();
+    const Mat3 J = random_inertia(rng, n01);
     const BodyParams p(J, 0.01 + 0.01 * std::fabs(n01(rng)));
     for (int i = 0; i < 1000; ++i) {
       HeldInputs u;
-      u.tau_rw_b = v3(0.05);
-      u.m_mtq_b = v3(20.0);
-      u.b_i = v3(3e-5);
-      u.b_i_rate = v3(5e-8);
-      u.t0 = 1e4 * std::fabs(n01(rng));
-      u.clamp_mask = i % 8;
-      if (dist) {
-        u.dist = dist;
-        u.J_b = &J;
-        u.dist_env.r_i = v3(1.0).normalized() * 7.0e6;
-        u.dist_env.r_i_rate = v3(4.3e3);
-        u.dist_env.v_rel_i = v3(4.3e3);
-        u.dist_env.density = 1e-11;
-        u.dist_env.s_i = v3(1.0).normalized();
-        u.dist_env.pressure = 4.56e-6;
-      }
       double x[10];
-      for (double& xi : x) xi = n01(rng);
-      for (int k = 7; k < 10; ++k) x[k] *= 500.0;
+      random_inputs(rng, n01, i, dist, J, u, x);
       const double t = u.t0 + 0.1 * std::fabs(n01(rng));
       double fast[10], ref[10];
       gyrostat_rhs(p, u, t, x, fast);
@@ -259,32 +271,14 @@ TEST_CASE("the right-hand side takes the held disturbance sum at t0 and its stat
   dist.faces = box_faces(Vec3(0.6, 0.8, 1.0), Vec3(0.02, -0.01, 0.05), 0.6, 0.3, 0.1);
   std::mt19937_64 rng(44);
   std::normal_distribution<double> n01(0.0, 1.0);
-  const auto v3 = [&](double scale) -> Vec3 { return Vec3(n01(rng), n01(rng), n01(rng)) * scale; };
   const WheelImperfections wi;  // the general right-hand side with ideal wheels
   long states = 0, same_at_t0 = 0, poison_taken = 0, poison_elsewhere = 0;
   for (int i = 0; i < 20000; ++i) {
-    Mat3 A;
-    for (int j = 0; j < 9; ++j) A.data()[j] = n01(rng);
-    const Mat3 J = A * A.transpose() * 50.0 + 300.0 * Mat3::Identity();
+    const Mat3 J = random_inertia(rng, n01);
     const BodyParams p(J, 0.01 + 0.01 * std::fabs(n01(rng)));
     HeldInputs u;
-    u.tau_rw_b = v3(0.05);
-    u.m_mtq_b = v3(20.0);
-    u.b_i = v3(3e-5);
-    u.b_i_rate = v3(5e-8);
-    u.t0 = 1e4 * std::fabs(n01(rng));
-    u.clamp_mask = i % 8;
-    u.dist = &dist;
-    u.J_b = &J;
-    u.dist_env.r_i = v3(1.0).normalized() * 7.0e6;
-    u.dist_env.r_i_rate = v3(4.3e3);
-    u.dist_env.v_rel_i = v3(4.3e3);
-    u.dist_env.density = 1e-11;
-    u.dist_env.s_i = v3(1.0).normalized();
-    u.dist_env.pressure = 4.56e-6;
     double x[10];
-    for (double& xi : x) xi = n01(rng);
-    for (int k = 7; k < 10; ++k) x[k] *= 500.0;
+    random_inputs(rng, n01, i, &dist, J, u, x);
     HeldInputs held = u;
     double c[4], b_b[3];
     disturbance_frame(held, u.t0, x, c, b_b);

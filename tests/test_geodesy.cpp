@@ -148,6 +148,19 @@ TEST_CASE("ecef_to_geodetic_point gives the bits of ecef_to_geodetic and the sin
 }
 
 namespace {
+// n Fibonacci-sphere directions at radii from 99 km below the equator to 1e8 m (cubed fractions: most near the
+// Earth), then both poles on the ellipsoid, the axis at 7e6 m either side, and the centre.
+std::vector<Vec3> spread_points(int n) {
+  std::vector<Vec3> r;
+  for (int i = 0; i < n; ++i) {
+    const double u = (i + 0.5) / n, lat = std::asin(2 * u - 1), lon = 2.399963229728653 * i;  // Fibonacci
+    const double radius = 6279e3 + 1e8 * std::pow(std::fmod(0.618033988749895 * i, 1.0), 3);
+    r.push_back(radius * Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)));
+  }
+  for (double z : {6356752.314245, -6356752.314245, 7e6, -7e6, 0.0}) r.push_back(Vec3(0, 0, z));
+  return r;
+}
+
 // The version before 2026-12 (a612fba's geodesy.cpp): the same Newton iteration on beta with libm's sine and
 // cosine of every iterate, beta0 = atan2(a z, b p), lat = atan2(a sin beta, b cos beta).
 Geodetic previous_method(const Vec3& r) {
@@ -177,13 +190,7 @@ TEST_CASE("ecef_to_geodetic agrees with the iteration that took libm's sines at 
   // height 1e-15 of max(|h|, a) (measured 4.7e-16: 4.5e-8 m at 9.6e7 m), over 200 000 points from 99 km below
   // the surface to 1e8 m, the poles, the axis and the centre.
   double wlat = 0, wh = 0;
-  std::vector<Vec3> r;
-  for (int i = 0; i < 200000; ++i) {
-    const double u = (i + 0.5) / 200000.0, lat = std::asin(2 * u - 1), lon = 2.399963229728653 * i;  // Fibonacci
-    const double radius = 6279e3 + 1e8 * std::pow(std::fmod(0.618033988749895 * i, 1.0), 3);
-    r.push_back(radius * Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)));
-  }
-  for (double z : {6356752.314245, -6356752.314245, 7e6, -7e6, 0.0}) r.push_back(Vec3(0, 0, z));
+  const std::vector<Vec3> r = spread_points(200000);
   for (const Vec3& x : r) {
     const Geodetic g = ecef_to_geodetic(x), o = previous_method(x);
     wlat = std::max(wlat, std::abs(g.lat - o.lat));
@@ -197,13 +204,7 @@ TEST_CASE("ecef_to_geodetic agrees with the iteration that took libm's sines at 
 TEST_CASE("ecef_to_geodetic_points gives the bits of ecef_to_geodetic_point", "[geodesy]") {
   // The batched form (the environment's blocks) against the single point, in batches of 1 to 200 points (above
   // 64 it splits), over directions and radii from below the surface to 1e8 m, the poles, the axis and the centre.
-  std::vector<Vec3> r;
-  for (int i = 0; i < 6000; ++i) {
-    const double u = (i + 0.5) / 6000.0, lat = std::asin(2 * u - 1), lon = 2.399963229728653 * i;  // Fibonacci
-    const double radius = 6279e3 + 1e8 * std::pow(std::fmod(0.618033988749895 * i, 1.0), 3);
-    r.push_back(radius * Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)));
-  }
-  for (double z : {6356752.314245, -6356752.314245, 7e6, -7e6, 0.0}) r.push_back(Vec3(0, 0, z));
+  const std::vector<Vec3> r = spread_points(6000);
   long differ = 0, n = 0;
   for (const std::size_t batch : {std::size_t{1}, std::size_t{7}, std::size_t{64}, std::size_t{200}}) {
     std::vector<GeodeticPoint> out(r.size());

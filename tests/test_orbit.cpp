@@ -425,6 +425,18 @@ TEST_CASE("solve_kepler_many's sine and cosine of E are libm's within an ulp", "
 }
 
 namespace {
+// A 10 000 km orbit of eccentricity e, every angle away from the special cases (the batched-form tests' orbit).
+KeplerElements tilted_elements(double e) {
+  KeplerElements el;
+  el.a = 1.0e7;
+  el.e = e;
+  el.i = 1.7;
+  el.raan = 0.4;
+  el.argp = 2.1;
+  el.anomaly = 5.3;
+  return el;
+}
+
 // The version before (a612fba's solve_kepler): the same bracketed Newton iteration from Danby's start with libm's
 // sine and cosine of every iterate.
 double previous_kepler(double M_in, double e) {
@@ -484,13 +496,7 @@ TEST_CASE("TwoBodyOrbit::at agrees with COE2RV through the true anomaly (the met
   // performance issue allows 1e-12 relative.
   double wr = 0, wv = 0, wnu = 0;
   for (const double e : {0.0, 0.001111, 0.3, 0.35}) {
-    KeplerElements el;
-    el.a = 1.0e7;
-    el.e = e;
-    el.i = 1.7;
-    el.raan = 0.4;
-    el.argp = 2.1;
-    el.anomaly = 5.3;
+    const KeplerElements el = tilted_elements(e);
     const TwoBodyOrbit orbit(el);
     const Mat3 D = rot3(-el.raan) * rot1(-el.i) * rot3(-el.argp);
     const double p = el.a * (1 - e * e), k = std::sqrt(earth::mu / p);
@@ -531,13 +537,7 @@ TEST_CASE("solve_kepler_many and TwoBodyOrbit::at_many give the bits of solve_ke
         if (!same(E[i], solve_kepler(Ms[i], e))) ++differ;
     }
   for (const double e : {0.0, 0.001111, 0.3}) {
-    KeplerElements el;
-    el.a = 1.0e7;
-    el.e = e;
-    el.i = 1.7;
-    el.raan = 0.4;
-    el.argp = 2.1;
-    el.anomaly = 5.3;
+    const KeplerElements el = tilted_elements(e);
     const TwoBodyOrbit orbit(el);
     std::vector<double> t;
     for (int k = 0; k < 2000; ++k) t.push_back(0.1 * k);

@@ -117,7 +117,7 @@ void disturbance_torque_sum(const DisturbanceParams& p, const Mat3& J_b, const d
                             const DisturbanceEnvironment& e, double dt, double sum_b[3]) {
   DisturbanceParts d;
   disturbance_torque_parts(p, J_b, c, b_b, e, dt, d);
-  for (int k = 0; k < 3; ++k) sum_b[k] = ((d.gg[k] + d.rmd[k]) + d.aero[k]) + d.srp[k];
+  d.sum(sum_b);
 }
 
 }  // namespace adcs

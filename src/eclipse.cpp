@@ -2,9 +2,9 @@
 //
 // References: see eclipse.hpp ([1] Montenbruck & Gill 2000, Sec. 3.4.2; [2] Vallado 2013, Ch. 5).
 // Cost: a few norms and cross products, two asin and one atan2 (conical; none on the day side, where the value is
-//   1 for certain), plus two acos and one sqrt in the penumbra only; no allocation. bench/bench_eclipse.cpp (Release, shared 2-core machine): none 2 ns,
-//   cylindrical 12 ns, conical 31 ns over a 750 km orbit and 72 ns in the penumbra: 27 ms per simulated day
-//   at 0.1 s.
+//   1 for certain), plus two acos and one sqrt in the penumbra only; no allocation. bench/bench_eclipse.cpp
+//   (Release, shared 2-core machine, before the day side's shortcut): none 2 ns, cylindrical 12 ns, conical
+//   31 ns over a 750 km orbit and 72 ns in the penumbra: 27 ms per simulated day at 0.1 s.
 #include "adcs/eclipse.hpp"
 
 #include <algorithm>

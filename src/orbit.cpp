@@ -12,9 +12,9 @@
 //   that would leave the bracket is replaced by bisection, and the bracket shrinks at every step. This converges
 //   for every 0 <= e < 1 and every M (including e -> 1, M -> 0, where f' -> 1 - e is small); it stops when a
 //   step falls to 1e-15 rad (the ulp of 2 pi is 8.9e-16), leaving |E - e sin E - M| at the rounding level.
-//   sin E and cos E are taken from libm once, at the start, and turned by each step after it (small_rotation.hpp;
-//   for e < 0.5, libm at every iterate above):
-//   the iterates' libm sincos calls were most of a sample's cost. The position and velocity then need no angle:
+//   For e < 0.5, sin E and cos E are taken from libm once, at the start, and turned by each step after it
+//   (small_rotation.hpp; above, libm's at every iterate): the iterates' libm sincos calls were most of a sample's
+//   cost. The position and velocity then need no angle:
 //   cos nu and sin nu follow from cos E and sin E [1, Eq. 2-9, 2-10]; nu itself (an output column) is
 //   true_from_eccentric(E), where asked (the environment's blocks leave it to the rows that print it).
 #include "adcs/orbit.hpp"
@@ -193,8 +193,8 @@ TwoBodyOrbit::TwoBodyOrbit(const KeplerElements& el) : el_(el) {
                                      : mean_from_eccentric(eccentric_from_true(el.anomaly, el.e), el.e);
   // Perifocal -> TEME: ROT3(-RAAN) ROT1(-i) ROT3(-argp) [1, Alg. 10].
   D_i_pqw_ = rot3(-el.raan) * rot1(-el.i) * rot3(-el.argp);
-  p_ = el.a * (1.0 - el.e * el.e);  // constants of at(): computed once, the same bits
-  k_ = std::sqrt(earth::mu / p_);
+  const double p = el.a * (1.0 - el.e * el.e);  // constants of at(): computed once, the same bits
+  k_ = std::sqrt(earth::mu / p);
   q_ = std::sqrt(1.0 - el.e * el.e);
   b_ = el.a * q_;
 }

@@ -132,8 +132,8 @@ DisturbanceEnvironment disturbance_environment(const EnvironmentSample& e0, cons
 }
 
 /// The output row of control sample t (every output_dt).
-Sample make_sample(const Environment& environment, double t, const EnvironmentSample& env, const Vec4& q, const Mat3& D_b_i, const double* x,
-                   const Vec3& s_b, const Vec3& b_b, const Vec3& tau_applied, const ActuatorCommands& act,
+Sample make_sample(const Environment& environment, double t, const EnvironmentSample& env, const Vec4& q,
+                   const Mat3& D_b_i, const double* x, const Vec3& s_b, const Vec3& b_b, const Vec3& tau_applied, const ActuatorCommands& act,
                    const MetricsSample& m, const SensorReadings& y, const Scenario& sc, bool light) {
   Sample s;
   s.t = t;
@@ -373,8 +373,7 @@ bool RunLoop::act() {
     dist.rmd = Vec3(parts.rmd[0], parts.rmd[1], parts.rmd[2]);
     dist.aero = Vec3(parts.aero[0], parts.aero[1], parts.aero[2]);
     dist.srp = Vec3(parts.srp[0], parts.srp[1], parts.srp[2]);
-    for (int j = 0; j < 3; ++j)  // disturbance_torque_sum's sum
-      u.dist0[j] = ((parts.gg[j] + parts.rmd[j]) + parts.aero[j]) + parts.srp[j];
+    parts.sum(u.dist0);  // disturbance_torque_sum's
     std::memcpy(u.dist0_q, x, sizeof u.dist0_q);
     u.dist0_valid = true;
     u.tau_ext_bound = dist.sum().norm();
@@ -387,7 +386,8 @@ bool RunLoop::act() {
                          dist.gg, dist.rmd, dist.aero, dist.srp, r.disturbed};
   r.metrics.add(ms);
   if (k % r.out_every == 0 || k == n_steps)
-    r.sink.on_sample(make_sample(r.environment, t, env, p.q, D_b_i, x, s_b, D_b_i * env.b_i, tau_applied, act, ms, y, sc, r.light));
+    r.sink.on_sample(make_sample(r.environment, t, env, p.q, D_b_i, x, s_b, D_b_i * env.b_i, tau_applied, act, ms, y,
+                                 sc, r.light));
   if (r.opt.progress && k % r.progress_every == 0)
     r.opt.progress(n_steps ? static_cast<double>(k) / n_steps : 1.0, t, r.opt.progress_user);
   return k != n_steps;

@@ -58,6 +58,10 @@ void disturbance_torque_sum(const DisturbanceParams& p, const Mat3& J_b, const d
 /// The parts of the same, each with the bits of disturbance_torques(...)'s (the run's per-sample torques).
 struct DisturbanceParts {
   double gg[3], rmd[3], aero[3], srp[3];  // N m, body frame
+  /// Their sum, disturbance_torque_sum's (the parts added in DisturbanceTorques::sum()'s order).
+  void sum(double sum_b[3]) const {
+    for (int k = 0; k < 3; ++k) sum_b[k] = ((gg[k] + rmd[k]) + aero[k]) + srp[k];
+  }
 };
 void disturbance_torque_parts(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
                               const DisturbanceEnvironment& e, double dt, DisturbanceParts& parts);

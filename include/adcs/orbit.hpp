@@ -67,8 +67,7 @@ class TwoBodyOrbit {
   double n_ = 0;    // rad/s
   double M0_ = 0;   // rad, mean anomaly at t = 0
   Mat3 D_i_pqw_;    // perifocal -> TEME
-  double p_ = 0;    // m, semi-latus rectum a (1 - e^2)
-  double k_ = 0;    // m/s, sqrt(mu / p): the perifocal velocity's scale
+  double k_ = 0;    // m/s, sqrt(mu / p), p = a (1 - e^2): the perifocal velocity's scale
   double q_ = 1;    // sqrt(1 - e^2)
   double b_ = 0;    // m, semi-minor axis a sqrt(1 - e^2)
 };

@@ -53,8 +53,43 @@ inline void add_cross(const double* a, const double* b, double* acc) {  // acc +
 }
 }  // namespace
 
-void disturbance_torque_parts(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
-                              const DisturbanceEnvironment& e, double dt, DisturbanceParts& parts) {
+DisturbanceTerms::DisturbanceTerms(const DisturbanceParams& p) : params(p) {
+  faces.reserve(p.faces.size());
+  for (const Face& f : p.faces) {
+    FaceTerms t{};
+    t.area = f.area;
+    for (int k = 0; k < 3; ++k) {
+      t.n[k] = f.normal_b[k];
+      t.cp[k] = f.cp_b[k];
+    }
+    t.c_spec = f.c_spec;
+    t.one_minus_spec = 1.0 - f.c_spec;
+    t.diff_third = f.c_diff / 3.0;
+    t.axis = -1;
+    t.negative = false;
+    for (int k = 0; k < 3; ++k) {
+      const int i = (k + 1) % 3, j = (k + 2) % 3;
+      if ((t.n[k] == 1.0 || t.n[k] == -1.0) && t.n[i] == 0.0 && t.n[j] == 0.0) {
+        t.axis = k;
+        t.negative = t.n[k] < 0;
+      }
+    }
+    faces.push_back(t);
+  }
+}
+
+namespace {
+// dot3(f.n, v), the face's cosine: its axis' component where the normal is one (see DisturbanceTerms).
+inline double face_cos(const DisturbanceTerms::FaceTerms& f, const double* v) {
+  if (f.axis < 0) return dot3(f.n, v);
+  return f.negative ? -v[f.axis] : v[f.axis];
+}
+}  // namespace
+
+void disturbance_torque_parts(const DisturbanceTerms& terms, const Mat3& J_b, const double c[4],
+                              const double b_b[3], const DisturbanceEnvironment& e, double dt,
+                              DisturbanceParts& parts) {
+  const DisturbanceParams& p = terms.params;
   double* const gg = parts.gg;
   double* const rmd = parts.rmd;
   double* const aero = parts.aero;
@@ -89,34 +124,34 @@ void disturbance_torque_parts(const DisturbanceParams& p, const Mat3& J_b, const
     if (v != 0) {
       const double v_hat[3] = {v_b[0] / v, v_b[1] / v, v_b[2] / v};
       const double q = 0.5 * e.density * p.aero.cd * v * v;
-      for (const Face& f : p.faces) {
-        const double cos_t = dot3(f.normal_b.data(), v_hat);
+      for (const DisturbanceTerms::FaceTerms& f : terms.faces) {
+        const double cos_t = face_cos(f, v_hat);
         if (cos_t <= 0) continue;
         const double s = -q * f.area * cos_t;
         const double F[3] = {s * v_hat[0], s * v_hat[1], s * v_hat[2]};
-        add_cross(f.cp_b.data(), F, aero);
+        add_cross(f.cp, F, aero);
       }
     }
   }
   if (p.srp) {  // srp_load(faces, D_b_i s_i, pressure).torque_b
     double s_b[3];
     rotate(c, e.s_i.data(), s_b);
-    for (const Face& f : p.faces) {
-      const double* n = f.normal_b.data();
-      const double cos_t = dot3(n, s_b);
+    for (const DisturbanceTerms::FaceTerms& f : terms.faces) {
+      const double* n = f.n;
+      const double cos_t = face_cos(f, s_b);
       if (cos_t <= 0) continue;
       const double s = -e.pressure * f.area * cos_t;
-      const double a = 1.0 - f.c_spec, b = 2.0 * (f.c_spec * cos_t + f.c_diff / 3.0);
+      const double a = f.one_minus_spec, b = 2.0 * (f.c_spec * cos_t + f.diff_third);
       const double F[3] = {s * (a * s_b[0] + b * n[0]), s * (a * s_b[1] + b * n[1]), s * (a * s_b[2] + b * n[2])};
-      add_cross(f.cp_b.data(), F, srp);
+      add_cross(f.cp, F, srp);
     }
   }
 }
 
-void disturbance_torque_sum(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
+void disturbance_torque_sum(const DisturbanceTerms& terms, const Mat3& J_b, const double c[4], const double b_b[3],
                             const DisturbanceEnvironment& e, double dt, double sum_b[3]) {
   DisturbanceParts d;
-  disturbance_torque_parts(p, J_b, c, b_b, e, dt, d);
+  disturbance_torque_parts(terms, J_b, c, b_b, e, dt, d);
   d.sum(sum_b);
 }
 

@@ -39,7 +39,8 @@ Rates body_rates(const BodyParams& p, const HeldInputs& u, double t, const doubl
   const Vec3 Omega(x[7], x[8], x[9]);
   const Vec3 b_b = q.normalized().conjugate() * u.b_i_at(t);  // D_b_i b_i
   Vec3 tau_mtq = u.m_mtq_b.cross(b_b);
-  if (u.dist) tau_mtq += disturbance_torques(*u.dist, *u.J_b, q.normalized(), b_b, u.dist_env, t - u.t0).sum();
+  if (u.dist)
+    tau_mtq += disturbance_torques(u.dist->params, *u.J_b, q.normalized(), b_b, u.dist_env, t - u.t0).sum();
   const Vec3 H = p.J_b * w + p.J_rw * Omega;
   Vec3 tau_free = u.tau_rw_b;
   for (int k = 0; k < 3; ++k)

@@ -30,7 +30,7 @@ Rates body_rates(const BodyParams& p, const WheelImperfections& wi, const HeldIn
   const Quat q_to_b = q.normalized().conjugate();
   const Vec3 b_b = q_to_b * u.b_i_at(t);  // D_b_i b_i
   Vec3 tau_ext = u.m_mtq_b.cross(b_b);
-  if (u.dist) {  // disturbance_torques(*u.dist, *u.J_b, q.normalized(), b_b, u.dist_env, t - u.t0).sum()
+  if (u.dist) {  // disturbance_torques(u.dist->params, *u.J_b, q.normalized(), b_b, u.dist_env, t - u.t0).sum()
     const double c[4] = {q_to_b.w(), q_to_b.x(), q_to_b.y(), q_to_b.z()};
     double d[3];
     if (held_disturbance_applies(u, t, x)) {  // RK4's first stage: the loop's own evaluation, the same bits

@@ -82,7 +82,9 @@ constexpr std::array<const char*, csv_column_count> kColumns = {
 static_assert(kColumns.back() != nullptr, "csv_column_count exceeds the column names");
 
 // A column's twin: an earlier column of the row that often holds the same value (the ideal sensors' readings are
-// the truth; the disturbance sum is its one torque when only one is on). Where the bits are the same, the twin's
+// the truth; the disturbance sum is its one torque when only one is on; the Euler pitch and roll of the body
+// against PEF are those against TEME whenever the turn about Z by GMST leaves the DCM's third column's bits,
+// which it mostly does: 100 % of roll's and 74 % of pitch's rows in case4000). Where the bits are the same, the twin's
 // text is copied (the text is a function of the bits: the file is the same byte for byte). -1: none.
 constexpr std::array<int, csv_column_count> make_twins() {
   std::array<int, csv_column_count> t{};
@@ -93,6 +95,8 @@ constexpr std::array<int, csv_column_count> make_twins() {
     t[68 + k] = 26 + k;  // meas_b_b_*: b_b_*
     t[58 + k] = 46 + k;  // tau_dist_*: tau_gg_*
   }
+  t[40] = 37;  // pitch_b_e_deg: pitch_b_i_deg
+  t[41] = 38;  // roll_b_e_deg: roll_b_i_deg
   return t;
 }
 constexpr std::array<int, csv_column_count> kTwin = make_twins();
@@ -103,7 +107,9 @@ constexpr bool same_name(const char* a, const char* b) {
 static_assert(same_name(kColumns[61], "meas_s_b_x") && same_name(kColumns[15], "s_b_x") &&
                   same_name(kColumns[65], "meas_w_b_bi_x_rad_s") && same_name(kColumns[12], "w_b_bi_x_rad_s") &&
                   same_name(kColumns[68], "meas_b_b_x_nT") && same_name(kColumns[26], "b_b_x_nT") &&
-                  same_name(kColumns[58], "tau_dist_x_Nm") && same_name(kColumns[46], "tau_gg_x_Nm"),
+                  same_name(kColumns[58], "tau_dist_x_Nm") && same_name(kColumns[46], "tau_gg_x_Nm") &&
+                  same_name(kColumns[40], "pitch_b_e_deg") && same_name(kColumns[37], "pitch_b_i_deg") &&
+                  same_name(kColumns[41], "roll_b_e_deg") && same_name(kColumns[38], "roll_b_i_deg"),
               "the twins' columns moved");
 }  // namespace
 

@@ -139,6 +139,32 @@ inline void write8(char* p, std::uint32_t v) {
   std::memcpy(p, &text, 8);
 }
 
+// d without its trailing decimal zeros (d > 0), and their count. Divisibility by 10^j without a division
+// (Granlund and Montgomery 1994, section 9): with inv the inverse of 5^j modulo 2^64, d inv mod 2^64 is d / 5^j
+// when 5^j divides d, and above (2^64 - 1) / 5^j otherwise; turned right by j bits it is then d / 10^j when 2^j
+// divides d too, and above (2^64 - 1) / 10^j otherwise (a low bit turned to the top, or the bound divided).
+// Two digits at a time, then one.
+inline int remove_trailing_zeros(std::uint64_t& d) {
+  constexpr std::uint64_t inv5 = 0xcccccccccccccccdULL;  // 5 inv5 = 1 mod 2^64
+  constexpr std::uint64_t inv25 = inv5 * inv5;
+  constexpr std::uint64_t max = ~std::uint64_t{0};
+  int z = 0;
+  for (;;) {
+    const std::uint64_t m = d * inv25;
+    const std::uint64_t q = (m >> 2) | (m << 62);
+    if (q > max / 100) break;
+    d = q;
+    z += 2;
+  }
+  const std::uint64_t m = d * inv5;
+  const std::uint64_t q = (m >> 1) | (m << 63);
+  if (q <= max / 10) {
+    d = q;
+    ++z;
+  }
+  return z;
+}
+
 }  // namespace
 
 char* write_shortest(char* out, double x) {
@@ -209,10 +235,7 @@ char* write_shortest(char* out, double x) {
   }
 
   // The digits without their trailing zeros: x ~ d 10^k, n digits (d < 10^17), scientific exponent X.
-  while (d % 10 == 0) {
-    d /= 10;
-    ++k;
-  }
+  k += remove_trailing_zeros(d);
   const int t10 = ((64 - __builtin_clzll(d)) * 1233) >> 12;  // floor(log10) or one less
   const int n = t10 + (d >= kPow10u[t10] ? 1 : 0);
   const int X = k + n - 1;

@@ -236,6 +236,7 @@ struct RunLoop::State {
         coil_model(sc.coil_imperfections.any()),
         disturbed(sc.disturbances.any()),
         light(sink.content() == SampleSink::Content::light),
+        dist_terms(sc.disturbances),
         env_stream(environment, sc.control_dt, n_steps, opt.environment_ahead, env_every, reads_of(disturbed, light, out_every)),
         metrics(sc.control_dt, sc.wheels.Omega_max, env_stream.at(0).s_i) {}
   /// What the loop reads of every sample: the orbit and the density for the disturbances; D_e_i in output rows.
@@ -267,6 +268,7 @@ struct RunLoop::State {
   const double rate;
   const long env_every;
   const bool wheel_model, coil_model, disturbed, light;
+  const DisturbanceTerms dist_terms;  // sc.disturbances as the scalar torques read them
   EnvironmentStream env_stream;
   RunMetrics metrics;
   HeldInputs held;  // the inputs sample() hands the plant (kept: built anew, its disturbance part cost a step)
@@ -358,7 +360,7 @@ bool RunLoop::act() {
   u.b_i_rate = (b_i_next - env.b_i) * rate;  // the field follows the orbit inside the period
   DisturbanceTorques dist;
   if (r.disturbed) {
-    u.dist = &sc.disturbances;
+    u.dist = &r.dist_terms;
     u.J_b = &sc.J_b;
     u.dist_env = disturbance_environment(env, *p.env_next, rate);
     // disturbance_torques(sc.disturbances, sc.J_b, q_b_i, D_b_i b_i, u.dist_env, 0), in scalars, with the inputs
@@ -368,7 +370,7 @@ bool RunLoop::act() {
     double c[4], b_b[3];
     disturbance_frame(u, t, x, c, b_b);
     DisturbanceParts parts;
-    disturbance_torque_parts(sc.disturbances, sc.J_b, c, b_b, u.dist_env, 0, parts);
+    disturbance_torque_parts(r.dist_terms, sc.J_b, c, b_b, u.dist_env, 0, parts);
     dist.gg = Vec3(parts.gg[0], parts.gg[1], parts.gg[2]);
     dist.rmd = Vec3(parts.rmd[0], parts.rmd[1], parts.rmd[2]);
     dist.aero = Vec3(parts.aero[0], parts.aero[1], parts.aero[2]);

@@ -122,10 +122,14 @@ TEST_CASE("the scalar disturbance sum and parts give the bits of the models' Eig
     tilted.normal_b = v3(1.0).normalized();
     tilted.cp_b = v3(0.4);
     p.faces.push_back(tilted);
+    const DisturbanceTerms terms(p);
     Mat3 A;
     for (int i = 0; i < 9; ++i) A.data()[i] = n01(rng);
     const Mat3 J = A * A.transpose() * 50.0 + 300.0 * Mat3::Identity();
     for (int i = 0; i < 1000; ++i) {
+      // every 50th: the body's axes along the Sun and the flow, so the box's cosines include exact zeros of
+      // either sign (the axis' component against the dot product: both must skip the face)
+      const bool on_axes = i % 50 == 1;
       DisturbanceEnvironment e;
       e.r_i = v3(1.0).normalized() * (6.7e6 + 1e6 * u01(rng));
       e.r_i_rate = v3(4.3e3);
@@ -133,16 +137,20 @@ TEST_CASE("the scalar disturbance sum and parts give the bits of the models' Eig
       e.density = 1e-10 * u01(rng);
       e.s_i = v3(1.0).normalized();
       e.pressure = i % 10 == 0 ? 0.0 : 4.56e-6 * u01(rng);
-      const Quat q = Quat(n01(rng), n01(rng), n01(rng), n01(rng)).normalized();
+      if (on_axes) {
+        e.s_i = Vec3(0.0, i % 100 == 1 ? 1.0 : -1.0, 0.0);
+        e.v_rel_i = Vec3(-0.0, 0.0, -7.5e3);
+      }
+      const Quat q = on_axes ? Quat::Identity() : Quat(n01(rng), n01(rng), n01(rng), n01(rng)).normalized();
       const Vec3 b_b = v3(3e-5);
       const double dt = 0.1 * u01(rng);
       const Vec3 ref = disturbance_torques(p, J, q, b_b, e, dt).sum();
       const Quat q_to_b = q.conjugate();
       const double c[4] = {q_to_b.w(), q_to_b.x(), q_to_b.y(), q_to_b.z()};
       double sum[3];
-      disturbance_torque_sum(p, J, c, b_b.data(), e, dt, sum);
+      disturbance_torque_sum(terms, J, c, b_b.data(), e, dt, sum);
       DisturbanceParts parts;
-      disturbance_torque_parts(p, J, c, b_b.data(), e, dt, parts);
+      disturbance_torque_parts(terms, J, c, b_b.data(), e, dt, parts);
       const DisturbanceTorques each = disturbance_torques(p, J, q, b_b, e, dt);
       ++evaluations;
       if (std::memcmp(sum, ref.data(), sizeof sum) != 0 || std::memcmp(parts.gg, each.gg.data(), sizeof parts.gg) ||
@@ -165,7 +173,8 @@ TEST_CASE("the scalar disturbance sum and parts give the bits of the models' Eig
   at_centre.r_i = Vec3::Zero();
   const double c[4] = {1, 0, 0, 0}, b_b[3] = {0, 0, 0};
   double sum[3];
-  CHECK_THROWS_AS(disturbance_torque_sum(p, Mat3::Identity(), c, b_b, at_centre, 0.0, sum), ConfigError);
+  CHECK_THROWS_AS(disturbance_torque_sum(DisturbanceTerms(p), Mat3::Identity(), c, b_b, at_centre, 0.0, sum),
+                  ConfigError);
   CHECK_THROWS_AS(disturbance_torques(p, Mat3::Identity(), Quat::Identity(), Vec3::Zero(), at_centre, 0.0),
                   ConfigError);
 }

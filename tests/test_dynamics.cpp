@@ -190,7 +190,7 @@ Mat3 random_inertia(std::mt19937_64& rng, std::normal_distribution<double>& n01)
 
 /// Random held inputs (every field a period reads; with `dist` the disturbances' environment too) and state:
 /// wheel speeds of hundreds of rad/s, t0 up to ~1e4 s, clamp pattern i % 8.
-void random_inputs(std::mt19937_64& rng, std::normal_distribution<double>& n01, int i, const DisturbanceParams* dist,
+void random_inputs(std::mt19937_64& rng, std::normal_distribution<double>& n01, int i, const DisturbanceTerms* dist,
                    const Mat3& J, HeldInputs& u, double x[10]) {
   const auto v3 = [&](double scale) -> Vec3 { return Vec3(n01(rng), n01(rng), n01(rng)) * scale; };
   u.tau_rw_b = v3(0.05);
@@ -216,7 +216,7 @@ void random_inputs(std::mt19937_64& rng, std::normal_distribution<double>& n01, 
 /// gyrostat_rhs against gyrostat_rhs_eigen over `bodies` random inertias of 1000 random states and inputs each,
 /// every clamp pattern (with `dist`, every disturbance torque's environment random too): the states whose
 /// right-hand sides differ in at least one bit, of `states`.
-long rhs_differing(std::uint64_t seed, int bodies, const DisturbanceParams* dist, long& states) {
+long rhs_differing(std::uint64_t seed, int bodies, const DisturbanceTerms* dist, long& states) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
   long differing = 0;
@@ -252,8 +252,13 @@ TEST_CASE("the scalar right-hand side with disturbance torques gives the bits of
   dist.gravity_gradient = dist.residual_dipole = dist.srp = dist.aero.enabled = true;
   dist.rmd.m_b = Vec3(0.02, -0.01, 0.03);
   dist.faces = box_faces(Vec3(0.6, 0.8, 1.0), Vec3(0.02, -0.01, 0.05), 0.6, 0.3, 0.1);
+  Face tilted = dist.faces[2];  // a face off the body axes (its cosine a dot product; the box's an axis' component)
+  tilted.normal_b = Vec3(0.6, -0.48, 0.64);
+  tilted.cp_b = Vec3(0.3, 0.2, -0.4);
+  dist.faces.push_back(tilted);
+  const DisturbanceTerms terms(dist);
   long states = 0;
-  const long differing = rhs_differing(43, 100, &dist, states);
+  const long differing = rhs_differing(43, 100, &terms, states);
   INFO(differing << " of " << states << " states differ in at least one bit");
   CHECK(differing == 0);
 }
@@ -269,6 +274,7 @@ TEST_CASE("the right-hand side takes the held disturbance sum at t0 and its stat
   dist.gravity_gradient = dist.residual_dipole = dist.srp = dist.aero.enabled = true;
   dist.rmd.m_b = Vec3(0.02, -0.01, 0.03);
   dist.faces = box_faces(Vec3(0.6, 0.8, 1.0), Vec3(0.02, -0.01, 0.05), 0.6, 0.3, 0.1);
+  const DisturbanceTerms terms(dist);
   std::mt19937_64 rng(44);
   std::normal_distribution<double> n01(0.0, 1.0);
   const WheelImperfections wi;  // the general right-hand side with ideal wheels
@@ -278,11 +284,11 @@ TEST_CASE("the right-hand side takes the held disturbance sum at t0 and its stat
     const BodyParams p(J, 0.01 + 0.01 * std::fabs(n01(rng)));
     HeldInputs u;
     double x[10];
-    random_inputs(rng, n01, i, &dist, J, u, x);
+    random_inputs(rng, n01, i, &terms, J, u, x);
     HeldInputs held = u;
     double c[4], b_b[3];
     disturbance_frame(held, u.t0, x, c, b_b);
-    disturbance_torque_sum(dist, J, c, b_b, u.dist_env, 0.0, held.dist0);
+    disturbance_torque_sum(terms, J, c, b_b, u.dist_env, 0.0, held.dist0);
     std::memcpy(held.dist0_q, x, sizeof held.dist0_q);
     held.dist0_valid = true;
     HeldInputs poisoned = held;

@@ -107,7 +107,7 @@ TEST_CASE("csv_row fills one value per column", "[output]") {
 TEST_CASE("the CSV's text is each value's own, whether formatted, kept from the row before or a twin's", "[output]") {
   // CsvWriter copies the text of a value with the bits of the row before, and of one with the bits of its twin
   // column in the row (the ideal sensors' readings are the truth's; the disturbance sum is the gravity gradient
-  // alone). Rows where those hold, where they miss by one ulp, and where the twin holds another column's bits:
+  // alone; the pitch and roll against PEF are those against TEME). Rows where those hold, where they miss by one ulp, and where the twin holds another column's bits:
   // every field of the file must be std::to_chars's text of csv_row's value.
   const std::string d = tmpdir(), p = d + "/t.csv";
   Scenario sc;
@@ -127,7 +127,9 @@ TEST_CASE("the CSV's text is each value's own, whether formatted, kept from the 
         s.w_b_bi = Vec3(U(gen), U(gen), U(gen)) * 1e-3;
         s.b_b = Vec3(U(gen), U(gen), U(gen)) * 3e-5;
         s.tau_gg_b = Vec3(U(gen), U(gen), U(gen)) * 1e-5;
+        s.euler_b_i = {U(gen), U(gen), U(gen)};
       }
+      s.euler_b_e = {U(gen), s.euler_b_i.pitch, s.euler_b_i.roll};
       s.meas_s_b = s.s_b;
       s.meas_w_b_bi = s.w_b_bi;
       s.meas_b_b = s.b_b;
@@ -137,6 +139,9 @@ TEST_CASE("the CSV's text is each value's own, whether formatted, kept from the 
           s.meas_w_b_bi[j] = std::nextafter(s.w_b_bi[j], -10.0);
           s.meas_b_b[j] = std::nextafter(s.b_b[j], 10.0);
         }
+      if (kind == 1) s.euler_b_e.pitch = std::nextafter(s.euler_b_i.pitch, 10.0);
+      if (kind == 1) s.euler_b_e.roll = std::nextafter(s.euler_b_i.roll, -10.0);
+      if (kind == 3) s.euler_b_e.roll = s.euler_b_i.pitch;
       if (kind == 3) s.meas_s_b = Vec3(s.w_b_bi[1], s.b_b[2], s.s_b[0]);  // other columns' bits
       s.tau_rmd_b = kind == 4 ? Vec3(1e-7, 0, 0) : Vec3(0, 0, 0);  // the sum then not the gravity gradient's
       std::vector<double> row(csv_column_count);

@@ -49,11 +49,31 @@ struct DisturbanceTorques {
 DisturbanceTorques disturbance_torques(const DisturbanceParams& p, const Mat3& J_b, const Quat& q_b_i,
                                        const Vec3& b_b, const DisturbanceEnvironment& e, double dt);
 
+/// The parameters as the scalar torques below read them, prepared once (a run's, a test's; it keeps a reference
+/// to p, which must outlive it): the constants of each face's radiation term that would otherwise be computed at
+/// every call (1 - c_spec, c_diff / 3: the same operations, so the same bits) and, for a normal along a body axis
+/// (one component +-1, the others exact zeros: a box's faces), that axis. Such a normal's dot product with a
+/// finite vector v, ((n0 v0 + n1 v1) + n2 v2) as Eigen forms it, is +-v_axis exactly where that is not zero (the
+/// other products are zeros, which change no sum) and a zero where it is; the faces' test cos <= 0 reads every
+/// zero alike, so the component is taken for the product.
+struct DisturbanceTerms {
+  explicit DisturbanceTerms(const DisturbanceParams& p);
+  struct FaceTerms {
+    double area, n[3], cp[3];
+    double c_spec, one_minus_spec, diff_third;  // c_spec, 1 - c_spec, c_diff / 3
+    int axis;                                   // 0, 1, 2: n = +-e_axis exactly; -1: any other normal
+    bool negative;                              // n = -e_axis
+  };
+  const DisturbanceParams& params;
+  std::vector<FaceTerms> faces;
+};
+
 /// disturbance_torques(p, J_b, q_b_i, b_b, e, dt).sum() written out in scalars, with Eigen's order of operations
 /// kept, so the same bits (test_disturbances compares them over random bodies, faces and environments) without
-/// its temporaries: the plants' right-hand sides call it four times per control period. c = (w, x, y, z) of
-/// q_b_i.conjugate() (the rotation of inertial components into body ones); sum_b in N m, body frame.
-void disturbance_torque_sum(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
+/// its temporaries: the plants' right-hand sides call it four times per control period. p = terms.params;
+/// c = (w, x, y, z) of q_b_i.conjugate() (the rotation of inertial components into body ones); sum_b in N m,
+/// body frame.
+void disturbance_torque_sum(const DisturbanceTerms& terms, const Mat3& J_b, const double c[4], const double b_b[3],
                             const DisturbanceEnvironment& e, double dt, double sum_b[3]);
 /// The parts of the same, each with the bits of disturbance_torques(...)'s (the run's per-sample torques).
 struct DisturbanceParts {
@@ -63,7 +83,7 @@ struct DisturbanceParts {
     for (int k = 0; k < 3; ++k) sum_b[k] = ((gg[k] + rmd[k]) + aero[k]) + srp[k];
   }
 };
-void disturbance_torque_parts(const DisturbanceParams& p, const Mat3& J_b, const double c[4], const double b_b[3],
-                              const DisturbanceEnvironment& e, double dt, DisturbanceParts& parts);
+void disturbance_torque_parts(const DisturbanceTerms& terms, const Mat3& J_b, const double c[4],
+                              const double b_b[3], const DisturbanceEnvironment& e, double dt, DisturbanceParts& parts);
 
 }  // namespace adcs

@@ -47,7 +47,7 @@ struct HeldInputs {
   double t0 = 0;                 // s, start of the segment
   int clamp_mask = 0;            // bit k set: wheel k held at its speed limit (dOmega_k/dt = 0)
   double tau_ext_bound = 0;      // N m, a bound of |the disturbance torques| over the segment (event location)
-  const DisturbanceParams* dist = nullptr;  // the disturbance torques (null: none, the assignment)
+  const DisturbanceTerms* dist = nullptr;  // the disturbance torques (null: none, the assignment)
   const Mat3* J_b = nullptr;                // the inertia they need (gravity gradient)
   DisturbanceEnvironment dist_env;          // their environment over the segment
   // Their sum at t0 for the state whose quaternion has the bits of dist0_q, as the right-hand side computes it

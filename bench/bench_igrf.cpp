@@ -8,9 +8,9 @@
 // Then the batched form the run uses (field_ned_nT_batch over blocks of 4096 points whose dates advance as a
 // run's samples do, from 2022.42, with the sines and cosines given), per kernel this CPU runs, beside the
 // single-point form with the same inputs (field_ned_nT from sines and cosines), and their ratio; and the single
-// point's two implementations with the same inputs (field_ned_nT with a forced Kernel: the reference, i.e. the
-// previous single-point code, beside the vectorised one, AVX2), interleaved repeat by repeat so that a change of
-// the machine's load hits both alike.
+// point's implementations with the same inputs (field_ned_nT with a forced Kernel: the reference, i.e. the
+// previous single-point code, beside the vectorised ones, AVX2 and AVX-512 where the CPU runs them; the last is
+// what field_ned_nT runs), interleaved repeat by repeat so that a change of the machine's load hits all alike.
 // Targets (issue 15): single point <= 0.20 us, batched (amortised) <= 0.08 us per evaluation.
 // Output: a table, then one machine-readable line `BENCH igrf_us_per_eval=... ...`.
 #include <algorithm>
@@ -150,6 +150,8 @@ int main() {
   std::vector<PointRow> point_rows = {{"field_ned_nT, reference (previous code)", Kernel::scalar}};
   if (adcs::IgrfModel::kernel_available(Kernel::avx2))
     point_rows.push_back({"field_ned_nT, vectorised (avx2)", Kernel::avx2});
+  if (adcs::IgrfModel::kernel_available(Kernel::avx512))  // the last: what field_ned_nT runs on this CPU
+    point_rows.push_back({"field_ned_nT, vectorised (avx512)", Kernel::avx512});
   std::vector<std::vector<double>> point_us(point_rows.size());
   for (int r = 0; r < repeats; ++r)
     for (std::size_t v = 0; v < point_rows.size(); ++v)

@@ -631,8 +631,10 @@ void IgrfModel::batch_avx512(std::size_t count, const Points& p, Vec3* b_n_nT) c
 // The recurrence's lanes beyond the row (m >= n) have zero factors, so they hold zeros; a lane that the
 // reference fills from another slot times a zero factor (rec_b = 0 for m = n - 1) may hold a zero of the other
 // sign, which changes no sum (an accumulator starting at +0 never becomes -0, and x + (+-0) = x otherwise).
-// No fused multiply-add (-ffp-contract=off, and the AVX2 target has no FMA). Compiled for AVX2 only (point_avx2,
-// chosen at run time as the batched kernels are); a CPU without AVX2 runs the reference.
+// No fused multiply-add (-ffp-contract=off, and the AVX2 and AVX-512F targets have no FMA). Compiled for AVX2
+// (point_avx2) and AVX-512F (point_avx512), chosen at run time as the batched kernels are; a CPU without AVX2
+// runs the reference. bench_igrf side by side: AVX2 0.182, AVX-512 0.172 us a point (the sums' order-by-order
+// additions, the same count in both, are most of what is left).
 
 #if SUNSIM_IGRF_LANES && SUNSIM_IGRF_AVX2
 // AVX2 (no FMA), chosen at run time. Compiled for the baseline instruction set (SSE2) the same code is slower
@@ -736,6 +738,111 @@ __attribute__((target("avx2"))) Vec3 IgrfModel::point_avx2(std::size_t iv, doubl
   }
   return Vec3(x * cd + z * sd, y, z * cd - x * sd);  // back to the geodetic frame [2]
 }
+
+// The same for AVX-512F (no FMA either), chosen at run time where the CPU has it: the recurrence eight orders at
+// a time (a row of degree 13 in two vectors, not four) and the terms four orders at a time, each order's terms
+// still added to the accumulators one after the other in the reference's order. The (g, h) loads of a row's
+// last quad run up to three slots past the row (into the next row, or the padding after the last): their lanes
+// are never added.
+#define SUNSIM_IGRF_LD8(v, p) std::memcpy(&(v), (p), 8 * sizeof(double))
+__attribute__((target("avx512f"))) Vec3 IgrfModel::point_avx512(std::size_t iv, double dt, double alt_km,
+                                                               double st0, double ct0, double cl,
+                                                               double sl) const {
+  using V8 = LanesOf<8>::type;
+  using V2 = LanesOf<2>::type;
+  const Geocentric g = to_geocentric(alt_km, st0, ct0);
+  const double r = g.r, ct = g.ct, st = g.st, cd = g.cd, sd = g.sd;
+
+  constexpr int nmax = degree_capacity;
+  alignas(64) double cs[2 * slots + 6];   // (cos m phi, sin m phi), and zero pairs for m = nmax + 1 .. nmax + 3
+  alignas(64) double mcs[2 * slots + 6];  // (m sin m phi, -m cos m phi), idem
+  longitude_table(nmax, cl, sl, cs, mcs);
+  for (int i = 2 * slots; i < 2 * slots + 6; ++i) cs[i] = mcs[i] = 0.0;
+  const double* const gh = pairs_.data() + iv * 2 * pair_stride;
+  const double* const dgh = gh + pair_stride;
+  double p0[nmax + 1], diag[nmax + 1];
+  p0[0] = 1.0;
+  diag[0] = 0.0;
+  diag[1] = 1.0;
+  SUNSIM_IGRF_UNROLL
+  for (int n = 1; n <= nmax; ++n) {
+    const int k0 = slot(n, 0);
+    p0[n] = rec_a_[k0] * ct * p0[n - 1] - rec_b_[k0] * p0[n >= 2 ? n - 2 : 0];
+    if (n >= 2) diag[n] = rec_a_[k0 + n] * st * diag[n - 1];
+  }
+  // P~_n^m, m >= 1: row n, chunk c holds m = 8c + 1 .. 8c + 8; rows 7 and 8 of chunk 1 are read before it is
+  // computed (from row 9 on): zeros.
+  const V8 zero = {};
+  V8 pt[nmax + 1][2];
+  pt[0][0] = zero;
+  pt[1][0] = zero;
+  pt[1][0][0] = 1.0;  // P~_1^1
+  pt[7][1] = pt[8][1] = zero;
+  const double ratio = reference_radius_km / r;
+  double rr = ratio * ratio;
+  double x = 0, y = 0, z = 0;
+  SUNSIM_IGRF_UNROLL
+  for (int n = 1; n <= nmax; ++n) {
+    V8 ep[2];  // deriv_e * P~_{n-1}^m
+    if (n >= 2) {
+      SUNSIM_IGRF_UNROLL
+      for (int c = 0; c <= (n - 1) / 8; ++c) {
+        V8 a, b, e;
+        SUNSIM_IGRF_LD8(a, sq_a_.data() + n * sq_cols + 8 * c);
+        SUNSIM_IGRF_LD8(b, sq_b_.data() + n * sq_cols + 8 * c);
+        SUNSIM_IGRF_LD8(e, sq_e_.data() + n * sq_cols + 8 * c);
+        const V8 p1 = pt[n - 1][c];
+        V8 pk = a * ct * p1 - b * pt[n - 2][c];
+        if (c == (n - 1) / 8) pk[(n - 1) % 8] = diag[n];
+        pt[n][c] = pk;
+        ep[c] = e * p1;
+      }
+    }
+    V2 s = {0.0, 0.0}, east = {0.0, 0.0}, w = {0.0, 0.0};
+    SUNSIM_IGRF_UNROLL
+    for (int q = 0; 4 * q + 1 <= n; ++q) {  // orders m .. m + 3
+      const int m = 4 * q + 1;
+      const int k = slot(n, m);
+      const V8 pv = pt[n][q / 2];
+      const V8 pkd = q % 2 ? __builtin_shufflevector(pv, pv, 4, 4, 5, 5, 6, 6, 7, 7)
+                           : __builtin_shufflevector(pv, pv, 0, 0, 1, 1, 2, 2, 3, 3);
+      V8 gv, dg, csv, mcv;
+      SUNSIM_IGRF_LD8(gv, gh + 2 * k);
+      SUNSIM_IGRF_LD8(dg, dgh + 2 * k);
+      SUNSIM_IGRF_LD8(csv, cs + 2 * m);
+      SUNSIM_IGRF_LD8(mcv, mcs + 2 * m);
+      const V8 ghv = gv + dt * dg;  // [1, Eq. 2]
+      const V8 ghc = ghv * csv;
+      const V8 ts = ghc * pkd;
+      const V8 te = ghv * mcv * pkd;
+      V8 tw = zero;
+      if (m < n) {
+        const V8 ev = ep[q / 2];
+        const V8 epd = q % 2 ? __builtin_shufflevector(ev, ev, 4, 4, 5, 5, 6, 6, 7, 7)
+                             : __builtin_shufflevector(ev, ev, 0, 0, 1, 1, 2, 2, 3, 3);
+        tw = ghc * epd;
+      }
+      SUNSIM_IGRF_UNROLL
+      for (int j = 0; j < 4; ++j) {  // order m + j, the reference's next term of each sum
+        if (m + j > n) break;
+        s += V2{ts[2 * j], ts[2 * j + 1]};
+        east += V2{te[2 * j], te[2 * j + 1]};
+        if (m + j < n) w += V2{tw[2 * j], tw[2 * j + 1]};
+      }
+    }
+    const double s_n = s[0] + s[1];
+    const int k0 = slot(n, 0);
+    const double g0 = gh[2 * k0] + dt * dgh[2 * k0];
+    const double xn = n * ct * s_n - (w[0] + w[1]) - g0 * deriv_0_[n] * st * pt[n][0][0];
+    const double zn = g0 * p0[n] + st * s_n;
+    rr *= ratio;  // (a/r)^(n+2)
+    x += rr * xn;
+    y += rr * (east[0] + east[1]);
+    z -= rr * (n + 1) * zn;
+  }
+  return Vec3(x * cd + z * sd, y, z * cd - x * sd);  // back to the geodetic frame [2]
+}
+#undef SUNSIM_IGRF_LD8
 #undef SUNSIM_IGRF_LD4
 #define SUNSIM_IGRF_POINT_AVX2 1
 #else
@@ -744,6 +851,10 @@ Vec3 IgrfModel::point_avx2(std::size_t iv, double dt, double alt_km, double st, 
   const IgrfField b = eval_geodetic<false>(iv, dt, alt_km, st, ct, cl, sl);
   return Vec3(b.x, b.y, b.z);
 }
+Vec3 IgrfModel::point_avx512(std::size_t iv, double dt, double alt_km, double st, double ct, double cl,
+                             double sl) const {  // never chosen: kernel_available(avx512) is false here
+  return point_avx2(iv, dt, alt_km, st, ct, cl, sl);
+}
 #define SUNSIM_IGRF_POINT_AVX2 0
 #endif
 
@@ -751,8 +862,10 @@ namespace {
 #if SUNSIM_IGRF_POINT_AVX2
 // Read once at start-up (a call before this initialiser runs takes the reference: the same bits).
 const bool point_uses_avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2") != 0);
+const bool point_uses_avx512 = (__builtin_cpu_init(), __builtin_cpu_supports("avx512f") != 0);
 #else
 const bool point_uses_avx2 = false;
+const bool point_uses_avx512 = false;
 #endif
 }  // namespace
 
@@ -762,6 +875,7 @@ Vec3 IgrfModel::field_ned_nT(double year_dec, double sin_lat, double cos_lat, do
   // colatitude = pi/2 - lat: sin(colat) = cos(lat), cos(colat) = sin(lat)
   const double dt = year_dec - epochs_[iv];
   const double alt_km = units::m_to_km(h_m);
+  if (point_uses_avx512) return point_avx512(iv, dt, alt_km, cos_lat, sin_lat, cos_lon, sin_lon);
   if (point_uses_avx2) return point_avx2(iv, dt, alt_km, cos_lat, sin_lat, cos_lon, sin_lon);
   const IgrfField b = eval_geodetic<false>(iv, dt, alt_km, cos_lat, sin_lat, cos_lon, sin_lon);
   return Vec3(b.x, b.y, b.z);
@@ -779,12 +893,14 @@ Vec3 IgrfModel::field_ned_nT(double year_dec, double sin_lat, double cos_lat, do
       return Vec3(b.x, b.y, b.z);
     }
     case Kernel::avx2:
-    case Kernel::avx512:  // the single point's vectorised code is AVX2's (see igrf.hpp)
       if (!kernel_available(Kernel::avx2))
-        throw ConfigError(std::string("igrf: kernel ") + (kernel == Kernel::avx2 ? "avx2" : "avx512") +
-                          " forced on a CPU without AVX2 (the single point's vectorised code); allowed here: "
-                          "scalar, portable");
+        throw ConfigError("igrf: kernel avx2 forced on a CPU without AVX2; allowed here: scalar, portable");
       return point_avx2(iv, dt, alt_km, cos_lat, sin_lat, cos_lon, sin_lon);
+    case Kernel::avx512:
+      if (!kernel_available(Kernel::avx512))
+        throw ConfigError("igrf: kernel avx512 forced on a CPU without AVX-512F; allowed here: scalar, portable" +
+                          std::string(kernel_available(Kernel::avx2) ? ", avx2" : ""));
+      return point_avx512(iv, dt, alt_km, cos_lat, sin_lat, cos_lon, sin_lon);
     default:
       return field_ned_nT(year_dec, sin_lat, cos_lat, sin_lon, cos_lon, h_m);
   }

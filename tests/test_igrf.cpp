@@ -12,7 +12,7 @@
 // 8. field_ned_nT_batch (the batched, SIMD form) equals field_ned_nT bit for bit on every kernel this CPU runs
 //    (scalar, portable, avx2, avx512, automatic): 100 000 random points along dates 1995-2030, 20 000 with random dates
 //    (groups across epochs), the poles exactly, and the inputs of the 212 official reference vectors.
-// 9. The vectorised single point (field_ned_nT: default, automatic, avx2) equals the previous single-point code
+// 9. The vectorised single point (field_ned_nT: default, automatic, avx2, avx512) equals the previous single-point code
 //    (Kernel::scalar, its operations unchanged) bit for bit (memcmp): 10^6 random points of IGRF-13 and 200 000
 //    of IGRF-14 over each table's whole date range, heights 0-2000 km, plus the poles and the equator exactly,
 //    every epoch and the range's ends.
@@ -715,6 +715,10 @@ TEST_CASE("igrf: the vectorised field_ned_nT equals the previous single-point co
     check.kernels.push_back(K::avx2);
   else
     WARN("this CPU has no AVX2: the avx2 variant of field_ned_nT is not tested here");
+  if (IgrfModel::kernel_available(K::avx512))
+    check.kernels.push_back(K::avx512);
+  else
+    WARN("this CPU has no AVX-512F: the avx512 variant of field_ned_nT is not tested here");
   check.bad.assign(check.kernels.size() + 1, 0);
   std::mt19937_64 rng(0x1A2B3C4D5E6F7788ull);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -764,8 +768,9 @@ TEST_CASE("igrf: the vectorised field_ned_nT equals the previous single-point co
     CHECK(check.bad[i] == 0);
   }
   // A forced kernel the CPU lacks is refused, as field_ned_nT_batch does.
-  if (!IgrfModel::kernel_available(K::avx2)) {
+  for (const K k : {K::avx2, K::avx512}) {
+    if (IgrfModel::kernel_available(k)) continue;
     const IgrfModel model = IgrfModel::load(igrf13_path);
-    CHECK_THROWS_AS(model.field_ned_nT(2022.0, 0.5, std::sqrt(0.75), 0.0, 1.0, 400e3, K::avx2), adcs::ConfigError);
+    CHECK_THROWS_AS(model.field_ned_nT(2022.0, 0.5, std::sqrt(0.75), 0.0, 1.0, 400e3, k), adcs::ConfigError);
   }
 }

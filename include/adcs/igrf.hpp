@@ -130,11 +130,12 @@ class IgrfModel {
   /// Throws ConfigError when a forced `kernel` does not run on this CPU.
   void field_ned_nT_batch(std::size_t count, const Points& p, Vec3* b_n_nT, Kernel kernel = Kernel::automatic) const;
   /// field_ned_nT (sines and cosines given) with a forced implementation, all bit-identical (tests compare them,
-  /// bench times them). automatic: what field_ned_nT uses (avx2 where the CPU runs it, else the reference);
-  /// scalar and portable: the reference, the single-point code as it was before the vectorised one
-  /// (eval_geodetic<false>, also synth's code); avx2 (and avx512, which means avx2 here): the vectorised single
-  /// point (a Legendre row four orders at a time, the terms two orders at a time, the sums in the reference's
-  /// order), compiled for AVX2 without FMA. Throws ConfigError when a forced kernel does not run on this CPU.
+  /// bench times them). automatic: what field_ned_nT uses (avx512 where the CPU runs it, else avx2 where it
+  /// does, else the reference); scalar and portable: the reference, the single-point code as it was before the
+  /// vectorised one (eval_geodetic<false>, also synth's code); avx2: the vectorised single point (a Legendre row
+  /// four orders at a time, the terms two orders at a time, the sums in the reference's order), compiled for
+  /// AVX2 without FMA; avx512: the same eight and four orders at a time, for AVX-512F without FMA. Throws
+  /// ConfigError when a forced kernel does not run on this CPU.
   /// (field_ned_nT_batch's `scalar`, by contrast, is field_ned_nT point by point, i.e. this function's
   /// `automatic`: the same bits either way.)
   Vec3 field_ned_nT(double year_dec, double sin_lat, double cos_lat, double sin_lon, double cos_lon, double h_m,
@@ -181,6 +182,9 @@ class IgrfModel {
   /// time, every sum added in the reference's order.
   Vec3 point_avx2(std::size_t iv, double dt, double alt_km, double sin_th, double cos_th, double cos_lon,
                   double sin_lon) const;
+  /// The same for AVX-512F: the recurrence eight orders at a time, the terms four orders at a time.
+  Vec3 point_avx512(std::size_t iv, double dt, double alt_km, double sin_th, double cos_th, double cos_lon,
+                    double sin_lon) const;
 
   IgrfModel() = default;
 
@@ -210,8 +214,9 @@ class IgrfModel {
   std::array<double, (degree_capacity + 1) * sq_cols> sq_b_{};
   std::array<double, (degree_capacity + 1) * sq_cols> sq_e_{};
   // The coefficients as (g, h) pairs for the vectorised single point: interval i at [i * 2 * pair_stride], the
-  // pairs (g, h) of its slots, then at + pair_stride the pairs (dg, dh); the values of coef_, zero-padded.
-  static constexpr std::size_t pair_stride = 2 * slot_count + 4;
+  // pairs (g, h) of its slots, then at + pair_stride the pairs (dg, dh); the values of coef_, zero-padded: the
+  // AVX-512 single point's last quad of degree 13 reads the pairs of three slots past the last (m = 14 .. 16).
+  static constexpr std::size_t pair_stride = 2 * slot_count + 6;
   std::vector<double> pairs_;
 };
 

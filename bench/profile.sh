@@ -23,6 +23,8 @@ callgrind_annotate --inclusive=no --threshold=100 "$tmp/cg.out" >"$tmp/self.txt"
 total=$(awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1; exit }' "$tmp/inc.txt")
 # count FILE PATTERN: the largest count of a line whose function matches PATTERN (the outermost frame)
 count() { awk -v p="$2" 'index($0, p) { gsub(",", "", $1); if ($1 + 0 > m) m = $1 + 0 } END { print m + 0 }' "$1"; }
+# libm: the self counts of the functions of glibc's math library (sources under ./math/: sincos, atan2, log, ...)
+libm=$(awk '/%\)  *\.\/math\// { gsub(",", "", $1); s += $1 } END { print s + 0 }' "$tmp/self.txt")
 row() { printf "| %-58s | %8.0f | %5.1f %% |\n" "$1" "$(awk -v c="$2" -v n="$steps" 'BEGIN { print c / n }')" \
         "$(awk -v c="$2" -v t="$total" 'BEGIN { print 100 * c / t }')"; }
 echo "profile of $(basename "$config") ${3:-}, ${dur} s (${steps} control steps), callgrind instructions (all threads)"
@@ -30,6 +32,7 @@ echo
 echo "| stage (inclusive) | instr/step | share |"
 echo "| --- | --- | --- |"
 row "everything (all threads)" "$total"
+row "  of it in libm (sin, cos, atan2, log, tanh, hypot ...: self)" "$libm"
 row "environment thread: EnvironmentStream::compute" "$(count "$tmp/inc.txt" 'adcs::EnvironmentStream::compute')"
 row "  IGRF (field_ned_nT_batch, or field_ned_nT per point)" "$(count "$tmp/inc.txt" 'adcs::IgrfModel::field_ned_nT')"
 row "  orbit (TwoBodyOrbit::at_many / Sgp4::at)" "$(( $(count "$tmp/inc.txt" 'adcs::TwoBodyOrbit::at') + $(count "$tmp/inc.txt" 'adcs::Sgp4::at') ))"

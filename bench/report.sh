@@ -5,7 +5,8 @@
 #
 # Usage:  bench/report.sh [--readme] [REPEATS=5]          (~5 min on 2 cores; builds nothing: scripts/build.sh first)
 # Figures: build/bench_run (the run, start-up, campaign-style cases), build/bench_igrf (single point, batched),
-# build/bench_campaign (a campaign's overhead per case), `sunsim campaign --shard 1/25 --jobs 2` on
+# build/bench_environment (the environment per sample), build/bench_campaign (a campaign's overhead per case),
+# `sunsim campaign --shard 1/25 --jobs 2` on
 # configs/campaign_acq4000.json (40 cases: the throughput), bench/profile.sh (callgrind: instructions per step).
 # Times on this shared 2-core machine vary with its load: the load average is printed with them.
 set -euo pipefail
@@ -14,7 +15,7 @@ readme=0
 if [ "${1:-}" = --readme ]; then readme=1; shift; fi
 repeats=${1:-5}
 build="${SUNSIM_BUILD_DIR:-$root/build}"
-for b in bench_run bench_igrf bench_campaign bench_format sunsim; do
+for b in bench_run bench_igrf bench_campaign bench_format bench_environment sunsim; do
   [ -x "$build/$b" ] || { echo "report.sh: $build/$b not built (scripts/build.sh)" >&2; exit 1; }
 done
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/sunsim-bench.XXXXXX"); trap 'rm -rf "$tmp"' EXIT
@@ -28,6 +29,7 @@ l0=$(load)
 # to slow what ran right after it by up to 1.7x
 say "bench_igrf ..."; "$build/bench_igrf" >"$tmp/igrf.txt"
 say "bench_format ..."; "$build/bench_format" >"$tmp/format.txt"
+say "bench_environment ..."; "$build/bench_environment" >"$tmp/env.txt"
 say "bench_run $repeats ..."; "$build/bench_run" "$repeats" >"$tmp/run.txt"
 say "bench_campaign ..."; "$build/bench_campaign" 6 3600 >"$tmp/campaign.txt"
 say "40 campaign cases on 2 jobs ..."
@@ -65,6 +67,7 @@ total_row() { awk -F'|' '/everything/ { gsub(/ /, "", $3); print $3 }' "$1"; }
   echo "| start-up to the first control step (load, check, the first environment block) | \`build/bench_run $repeats\` (first_step_ms) | **$(key "$tmp/run.txt" first_step_ms) ms** | ≤ 5 ms |"
   echo "| a campaign's overhead per case over a standalone run | \`build/bench_campaign 6 3600\` | **$(awk -v o="$(key "$tmp/campaign.txt" overhead)" 'BEGIN { printf "%+.1f %%", 100 * o }')** | ≤ 5 % |"
   echo "| the CSV's number text (shortest round trip), ns per number: ours (\`write_shortest\`) against \`std::to_chars\` | \`build/bench_format\` | $(key "$tmp/format.txt" format_ns_ours) ns against $(key "$tmp/format.txt" format_ns_std) ns ($(key "$tmp/format.txt" ratio)×) | |"
+  echo "| the environment per control sample, ns: exact (\`Environment::at_many\`, blocks of 4096) for case4000 / case4000_env; case4000's interpolated stream (\`environment_interval_s\` 5, a campaign case's) | \`build/bench_environment\` | $(key "$tmp/env.txt" env_ns_case4000) / $(key "$tmp/env.txt" env_ns_case4000_env) ns; $(key "$tmp/env.txt" env_interp_ns_case4000) ns | |"
   echo "| instructions per control step, all threads: case4000 / realistic4000 / a campaign case | \`bench/profile.sh\` | $(total_row "$tmp/prof_ideal.txt") / $(total_row "$tmp/prof_real.txt") / $(total_row "$tmp/prof_case.txt") | |"
   echo
   echo "Where the instructions go (\`bench/profile.sh\`: callgrind on the first 2 h of case4000, exact counts):"

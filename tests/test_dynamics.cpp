@@ -263,6 +263,53 @@ TEST_CASE("the scalar right-hand side with disturbance torques gives the bits of
   CHECK(differing == 0);
 }
 
+TEST_CASE("the scalar general right-hand side gives the bits of its Eigen statement", "[dynamics][wheel_model]") {
+  // gyrostat_rhs_general (with the cached inverses, as the plant calls it) against gyrostat_rhs_general_eigen:
+  // 200 bodies of random inertia, rotor inertia, misaligned axes (up to ~3 deg) and friction (Coulomb, viscous,
+  // Stribeck), 500 random states and inputs each, every clamp pattern; every other body with every disturbance
+  // torque on (a box and a tilted face). memcmp: the sign of a zero and every last bit.
+  DisturbanceParams dist;
+  dist.gravity_gradient = dist.residual_dipole = dist.srp = dist.aero.enabled = true;
+  dist.rmd.m_b = Vec3(0.02, -0.01, 0.03);
+  dist.faces = box_faces(Vec3(0.6, 0.8, 1.0), Vec3(0.02, -0.01, 0.05), 0.6, 0.3, 0.1);
+  Face tilted = dist.faces[2];
+  tilted.normal_b = Vec3(0.6, -0.48, 0.64);
+  dist.faces.push_back(tilted);
+  const DisturbanceTerms terms(dist);
+  std::mt19937_64 rng(45);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  long states = 0, differing = 0;
+  for (int body = 0; body < 200; ++body) {
+    const Mat3 J = random_inertia(rng, n01);
+    const BodyParams p(J, 0.01 + 0.01 * std::fabs(n01(rng)));
+    WheelImperfections wi;
+    Mat3 phi;
+    for (int i = 0; i < 9; ++i) phi.data()[i] = 0.02 * n01(rng);
+    wi.axes = misaligned_wheel_axes(phi);
+    wi.coulomb = 1e-3 * std::fabs(n01(rng));
+    wi.viscous = 1e-5 * std::fabs(n01(rng));
+    wi.stribeck = body % 3 ? 5e-4 * std::fabs(n01(rng)) : 0.0;
+    wi.stribeck_speed = 5.0 + std::fabs(n01(rng));
+    wi.smoothing_speed = 0.5 + std::fabs(n01(rng));
+    Mat3 M_inv[8];
+    for (int mask = 0; mask < 8; ++mask) M_inv[mask] = general_system_inverse(p, wi.axes, mask);
+    for (int i = 0; i < 500; ++i) {
+      HeldInputs u;
+      double x[10];
+      random_inputs(rng, n01, i, body % 2 ? &terms : nullptr, J, u, x);
+      if (i % 7 == 0) x[7 + i % 3] = 0.0;  // a wheel at rest: the friction's smooth zero
+      const double t = u.t0 + 0.1 * std::fabs(n01(rng));
+      double fast[10], ref[10];
+      gyrostat_rhs_general(p, wi, u, t, x, fast, M_inv);
+      gyrostat_rhs_general_eigen(p, wi, u, t, x, ref, M_inv);
+      ++states;
+      if (std::memcmp(fast, ref, sizeof fast) != 0) ++differing;
+    }
+  }
+  INFO(differing << " of " << states << " states differ in at least one bit");
+  CHECK(differing == 0);
+}
+
 TEST_CASE("the right-hand side takes the held disturbance sum at t0 and its state alone, with the same bits", "[dynamics]") {
   // The run loop evaluates the disturbance torques at the period's start from the state (disturbance_frame, the
   // right-hand side's own inputs) and hands their sum over (HeldInputs::dist0); RK4's first stage, at t0 and that

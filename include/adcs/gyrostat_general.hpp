@@ -40,6 +40,10 @@ namespace adcs {
 /// same bits as computing them at each call, which is what a null does).
 void gyrostat_rhs_general(const BodyParams& p, const WheelImperfections& w, const HeldInputs& u, double t,
                           const double* x, double* xdot, const Mat3* M_inv = nullptr);
+/// The same in Eigen's vector statements (the reference that tests hold gyrostat_rhs_general to, bit for bit;
+/// gyrostat_rhs_general is its statements written out in scalars, and takes it when M_inv is null).
+void gyrostat_rhs_general_eigen(const BodyParams& p, const WheelImperfections& w, const HeldInputs& u, double t,
+                                const double* x, double* xdot, const Mat3* M_inv = nullptr);
 /// The motor torques actually applied in state x (clamped wheels: J_rw a_k . dw/dt + f_k), N m.
 Vec3 applied_wheel_torque_general(const BodyParams& p, const WheelImperfections& w, const HeldInputs& u, double t,
                                   const double* x, const Mat3* M_inv = nullptr);

@@ -117,7 +117,10 @@ void Environment::orbit_and_points(const double* t, std::size_t n, EnvironmentSa
     ecef_to_geodetic_points(r_e, m, g, false);  // the latitude's sine and cosine, not its angle
     double year_dec[chunk];
     decimal_years(jd, m, year_dec);  // after the point, as one at a time
-    for (std::size_t i = 0; i < m; ++i) fp[i].year_dec = year_dec[i];
+    for (std::size_t i = 0; i < m; ++i) {
+      fp[i].year_dec = year_dec[i];
+      fp[i].jd = jd[i];
+    }
     // The sines and cosines once for IGRF and D_n_e (those the height needed); the longitude's straight from r_e
     // (no trigonometry, no angle).
     for (std::size_t i = 0; i < m; ++i) {
@@ -227,15 +230,31 @@ void Environment::at_many_pieces(const double* t, std::size_t n, EnvironmentSamp
       for (std::size_t i = 0; i < m; ++i) complete(tp[i], fps[i], b_n_nT[i], o[i]);
     } else {  // the moving Sun of each sample first, side by side (as orbit_and_points' steps)
       Vec3 r_sun[piece];
-      for (std::size_t i = 0; i < m; ++i) r_sun[i] = sun_from_earth(tp[i]);
+      suns_from_earth(tp, fps, m, r_sun);
       for (std::size_t i = 0; i < m; ++i) complete(tp[i], fps[i], b_n_nT[i], o[i], &r_sun[i]);
     }
   }
 }
 
+void Environment::suns_from_earth(const double* t, const FieldPoint* fps, std::size_t n, Vec3* out) const {
+  if (s_.sun_model != SunModel::almanac) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = sun_from_earth(t[i]);
+    return;
+  }
+  constexpr std::size_t chunk = 64;
+  for (std::size_t i0 = 0; i0 < n; i0 += chunk) {
+    const std::size_t m = std::min(chunk, n - i0);
+    JulianDate jd[chunk];
+    SunVector sv[chunk];
+    for (std::size_t i = 0; i < m; ++i) jd[i] = fps[i0 + i].jd;  // jd_add_seconds(jd0_, t): sun_from_earth's
+    sun_vectors_by_table(jd, m, sv);
+    for (std::size_t i = 0; i < m; ++i) out[i0 + i] = sv[i].s_i * (sv[i].dist_au * au);
+  }
+}
+
 Vec3 Environment::sun_from_earth(double t) const {
   if (s_.sun_model == SunModel::almanac) {
-    const SunVector sv = sun_vector(jd_add_seconds(jd0_, t));
+    const SunVector sv = sun_vector_by_table(jd_add_seconds(jd0_, t));
     return sv.s_i * (sv.dist_au * au);
   }
   // linear between the ERFA nodes (see erfa_step)

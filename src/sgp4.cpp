@@ -528,7 +528,8 @@ bool secular_and_long_period(const Record& rec, double t, Phase& ph, KernelOut& 
   double templ = rec.t2cof * t2;
   if (!rec.isimp) {
     const double delomg = rec.omgcof * t;
-    double sin_mm = std::sin(xmdf), cos_mm = std::cos(xmdf);
+    double sin_mm, cos_mm;  // of xmdf, reduced to one turn (detail::sincos_by_table)
+    detail::sincos_by_table(fmod_exact(xmdf, two_pi), sin_mm, cos_mm);
     const double delmtemp = 1.0 + rec.eta * cos_mm;
     const double delm = rec.xmcof * (delmtemp * delmtemp * delmtemp - rec.delmo);
     const double temp = delomg + delm;
@@ -590,9 +591,11 @@ bool secular_and_long_period(const Record& rec, double t, Phase& ph, KernelOut& 
   }
 
   // Long-period periodics.
-  const double axnl = ep * std::cos(argpp);
+  double sin_argpp, cos_argpp;
+  detail::sincos_by_table(argpp, sin_argpp, cos_argpp);
+  const double axnl = ep * cos_argpp;
   const double temp = 1.0 / (am * (1.0 - ep * ep));
-  const double aynl = ep * std::sin(argpp) + temp * aycof;
+  const double aynl = ep * sin_argpp + temp * aycof;
   const double xl = mp + argpp + nodep + temp * xlcof * axnl;
 
   ph.am = am;
@@ -612,8 +615,7 @@ bool secular_and_long_period(const Record& rec, double t, Phase& ph, KernelOut& 
   ph.eo1 = ph.u;
   ph.tem5 = 9999.9;
   ph.sineo1 = ph.coseo1 = 0.0;
-  ph.sin_eo1 = std::sin(ph.u);
-  ph.cos_eo1 = std::cos(ph.u);
+  detail::sincos_by_table(ph.u, ph.sin_eo1, ph.cos_eo1);
   return true;
 }
 
@@ -697,7 +699,8 @@ void short_period(const Record& rec, const Phase& ph, KernelOut& out) {
     sini = std::sin(xinc);
     cosi = std::cos(xinc);
   }
-  const double snod = std::sin(xnode), cnod = std::cos(xnode);
+  double snod, cnod;
+  detail::sincos_by_table(xnode, snod, cnod);
   const double xmx = -snod * cosi, xmy = cnod * cosi;
   const double ux = xmx * sinsu + cnod * cossu;
   const double uy = xmy * sinsu + snod * cossu;

@@ -8,6 +8,7 @@
 // adds the roundings of its few operations only (about 1 ulp each; tests/test_orbit.cpp and test_geodesy.cpp
 // measure the pair against libm's sin and cos of the converged angle). Beyond 1/64 the caller takes libm's.
 #pragma once
+#include <cmath>
 
 namespace adcs {
 namespace detail {
@@ -25,6 +26,40 @@ inline void turn_by_small_angle(double& s, double& c, double d) {
   const double c1 = c + (c * cm - s * sd);
   s = s1;
   c = c1;
+}
+
+/// The sine and cosine of an angle in [-sincos_table_max, sincos_table_max] (beyond: libm's), from a table of
+/// libm's sin and cos at the multiples k / 64 of [0, sincos_table_max + 1/128] turned by the rest d = |x| - k / 64
+/// (exact: the two are within a factor of two; |d| <= 1/128), the sign of a negative x's sine restored after
+/// (sin is odd, cos even). A pure function of x: the same bits wherever and in whatever order it is called. Its
+/// error against the true values is libm's at k / 64 (about half an ulp) plus the turn's few roundings
+/// (tests/test_small_rotation.cpp measures it against libm at 2 million angles: within 2 ulp of 1).
+inline constexpr double sincos_table_max = 6.5;  // rad: 2 pi and a little, the reduced angles of SGP4 and the Sun
+inline constexpr int sincos_table_size = static_cast<int>(sincos_table_max * 64) + 2;
+
+struct SinCosTable {
+  double s[sincos_table_size], c[sincos_table_size];
+  SinCosTable() {
+    for (int k = 0; k < sincos_table_size; ++k) {
+      s[k] = std::sin(k / 64.0);
+      c[k] = std::cos(k / 64.0);
+    }
+  }
+};
+
+inline void sincos_by_table(double x, double& s, double& c) {
+  const double ax = std::fabs(x);
+  if (!(ax <= sincos_table_max)) {  // and NaN
+    s = std::sin(x);
+    c = std::cos(x);
+    return;
+  }
+  static const SinCosTable table;
+  const int k = static_cast<int>(ax * 64.0 + 0.5);  // the nearest multiple of 1/64 (ax >= 0)
+  double sk = table.s[k], ck = table.c[k];
+  turn_by_small_angle(sk, ck, ax - k / 64.0);
+  s = std::signbit(x) ? -sk : sk;
+  c = ck;
 }
 
 }  // namespace detail

@@ -161,7 +161,7 @@ TEST_CASE("the Sun sources: fixed, Almanac from the satellite, ERFA tabulated", 
     INFO("t = " << t);
     const EnvironmentSample f = ef.at(t), a = ea.at(t), e = ee.at(t);
     CHECK(f.s_i == sun_vector(jd0).s_i);  // held at the epoch
-    const SunVector geo = sun_vector(jd_add_seconds(jd0, t));
+    const SunVector geo = sun_vector_by_table(jd_add_seconds(jd0, t));  // the moving Sun's
     const double parallax = angle(a.s_i, geo.s_i);
     CHECK(parallax > 0);
     CHECK(parallax <= a.orbit.r_i.norm() / (geo.dist_au * 149597870700.0) * (1 + 1e-6));
@@ -199,7 +199,7 @@ TEST_CASE("the shadow function of the environment is the eclipse model's", "[env
   int shadowed = 0, lit = 0;
   for (double t = 0; t <= 6000; t += 60) {
     const EnvironmentSample e = env.at(t);
-    const SunVector geo = sun_vector(jd_add_seconds(jd0, t));
+    const SunVector geo = sun_vector_by_table(jd_add_seconds(jd0, t));  // the moving Sun's
     CHECK(e.sun_fraction == shadow_function(EclipseModel::conical, e.orbit.r_i, geo.s_i * (geo.dist_au * 149597870700.0)));
     shadowed += e.sun_fraction == 0;
     lit += e.sun_fraction == 1;

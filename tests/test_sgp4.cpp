@@ -278,9 +278,10 @@ TEST_CASE("at_minutes keeps its bits (a regression anchor)", "[sgp4]") {
   // A regression anchor: the batched test above compares the code with itself, and the verification test's
   // 2e-7 km could not see a change in the last bits. FNV-1a 64 of the error code and every bit of r and v,
   // every case of SGP4-VER.TLE at -1490 to 5960 min in steps of 37.25 (6 633 states, 760 of them errors). The
-  // value of the commit that carried the Kepler, short-period and secular sines (re-based then, by design: the
-  // test below holds it to the version before); until then fc2efc2's one-piece propagator's, 0x4526322d78dec2c8,
-  // which the phases (propagate_many) kept.
+  // value of the commit that took the near-Earth angles' sines from a table and a turn (detail::sincos_by_table:
+  // re-based then, by design; the test below holds it to a612fba's states); before it 0x01986f932dac410d (the
+  // Kepler, short-period and secular sines carried), and until then fc2efc2's one-piece propagator's,
+  // 0x4526322d78dec2c8, which the phases (propagate_many) kept.
   std::uint64_t h = 0xcbf29ce484222325ULL;
   const auto mix = [&h](const void* p, std::size_t k) {
     const auto* b = static_cast<const unsigned char*>(p);
@@ -303,16 +304,18 @@ TEST_CASE("at_minutes keeps its bits (a regression anchor)", "[sgp4]") {
   }
   CHECK(n == 6633);
   CHECK(errors == 760);
-  CHECK(h == 0x01986f932dac410dULL);
+  CHECK(h == 0x13fa69f19c65f7a4ULL);
 }
 
 TEST_CASE("SGP4 within 1e-13 of the version before its sines were carried", "[sgp4]") {
   // The Kepler iteration's sine and cosine turned by its steps, su's and the inclination's by their short-period
   // corrections, sin(mm) by the drag term, pow(am, 1.5) as am sqrt(am), and near-Earth the constant sin, cos of
-  // inclo and pow(xke / no, 2/3) once (src/sgp4.cpp): against a612fba's states (tests/data/sgp4/
-  // before_a612fba.txt, 17 digits from its `sunsim sgp4`), every element set of SGP4-VER.TLE at 5 of its times,
-  // deep space and resonances included. Bound 1e-13 of |r| and of |v| per state (measured 3.5e-14 and 1.8e-14
-  // over 2 231 states of the verification set when written; 17 digits read back carry 1e-16); the same errors.
+  // inclo and pow(xke / no, 2/3) once; then the sines of xmdf, argpp, u and xnode by table and turn
+  // (detail::sincos_by_table) (src/sgp4.cpp): against a612fba's states (tests/data/sgp4/before_a612fba.txt, 17
+  // digits from its `sunsim sgp4`), every element set of SGP4-VER.TLE at 5 of its times, deep space and
+  // resonances included. Bound 1e-13 of |r| and of |v| per state (measured 3.5e-14 and 1.8e-14 over 2 231
+  // states of the verification set when written, the table's step against the version before it 4.0e-14 and
+  // 1.9e-14; here 1.1e-14 and 7.3e-15; 17 digits read back carry 1e-16); the same errors.
   const std::vector<VerCase> cases = read_cases();
   std::ifstream in(data_dir + "before_a612fba.txt");
   REQUIRE(in);

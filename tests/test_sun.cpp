@@ -7,6 +7,12 @@
 //   3. Geometry at the 2022 March equinox and June solstice: s_i = [1, 0, 0] and [0, cos eps, sin eps].
 //   4. The run epoch 2022-06-04 11:00:00 UTC against an independent evaluation of the same formula.
 //   5. `sunsim sun --utc 2022-06-04T11:00:00` prints the same numbers (17 significant digits); bad input exits 3.
+//   6. sun_vector_by_table (the environment's moving Sun: the sines by table and turn) against sun_vector every
+//      7 days + hours over 1950..2050 and every 10 s of the run's day: direction within 2e-13 rad, distance
+//      within 2e-15 relative (bounds: the reduction of M and lambda (up to ~700 rad) by the double nearest 2 pi,
+//      2.4e-16 rad a turn, moves them by up to 3e-14 rad, and the ~0.02 deg/deg terms carry that into lambda;
+//      the turns' roundings are 1e-16); Vallado's example through it too. Its batched form
+//      (sun_vectors_by_table) gives its bits for 1 000 dates over 30 years.
 // Sources:
 //   [V] Vallado (2013), Alg. 29 and Ex. 5-1 (p. 280): JD_UT1 = 2453827.5, r = 0.9771945 I + 0.1924424 J +
 //       0.0834308 K AU (mean equator of date).
@@ -21,9 +27,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "adcs/error.hpp"
 #include "adcs/sun.hpp"
 #include "adcs/time.hpp"
 #include "adcs/units.hpp"
@@ -122,3 +131,43 @@ TEST_CASE("sunsim sun prints s_i and dist_au", "[sun][cli]") {
   CHECK(run("--utc yesterday", out) == 3);
 }
 #endif
+
+TEST_CASE("the moving Sun's sines by table: sun_vector's direction and distance to 2e-13", "[sun]") {
+  double worst_angle = 0.0, worst_dist = 0.0;
+  const auto compare = [&](const JulianDate& jd) {
+    const SunVector a = sun_vector(jd), b = sun_vector_by_table(jd);
+    worst_angle = std::max(worst_angle, angle_between(a.s_i, b.s_i));
+    worst_dist = std::max(worst_dist, std::abs(b.dist_au - a.dist_au) / a.dist_au);
+  };
+  const JulianDate start = jd_of(1950, 1, 1);
+  for (int k = 0; k < 36525; k += 7) compare(jd_add_seconds(start, k * 86400.0 + 3600.0 * (k % 24)));
+  const JulianDate run = jd_of(2022, 6, 4, 11);
+  for (int k = 0; k <= 8640; ++k) compare(jd_add_seconds(run, 10.0 * k));
+  WARN("sun_vector_by_table against sun_vector: direction " << worst_angle << " rad, distance " << worst_dist
+                                                            << " relative");
+  CHECK(worst_angle < 2e-13);
+  CHECK(worst_dist < 2e-15);
+  const Vec3 r = sun_vector_by_table(jd_of(2006, 4, 2)).r_au();  // [V], as the first case
+  CHECK(std::abs(r.x() - 0.9771945) <= 2e-6);
+  CHECK(std::abs(r.y() - 0.1924424) <= 2e-6);
+  CHECK(std::abs(r.z() - 0.0834308) <= 2e-6);
+  CHECK_THROWS_AS(sun_vector_by_table(JulianDate{std::nan(""), 0.0}), ConfigError);
+}
+
+TEST_CASE("sun_vectors_by_table gives sun_vector_by_table's bits for every date of a batch", "[sun]") {
+  std::vector<JulianDate> jd;
+  const JulianDate run = jd_of(2022, 6, 4, 11);
+  for (int k = 0; k < 1000; ++k) jd.push_back(jd_add_seconds(run, 0.1 * k + 86400.0 * (k % 37) * (k % 2 ? 1 : -300)));
+  std::vector<SunVector> batch(jd.size());
+  sun_vectors_by_table(jd.data(), jd.size(), batch.data());
+  long differing = 0;
+  for (std::size_t i = 0; i < jd.size(); ++i) {
+    const SunVector one = sun_vector_by_table(jd[i]);
+    differing += std::memcmp(one.s_i.data(), batch[i].s_i.data(), 3 * sizeof(double)) != 0 ||
+                 std::memcmp(&one.dist_au, &batch[i].dist_au, sizeof(double)) != 0;
+  }
+  CHECK(differing == 0);
+  std::vector<JulianDate> bad = jd;
+  bad[500].frac = std::nan("");
+  CHECK_THROWS_AS(sun_vectors_by_table(bad.data(), bad.size(), batch.data()), ConfigError);
+}

@@ -92,6 +92,7 @@ class Environment {
   /// The IGRF inputs at one sample: decimal year, geodetic latitude's and longitude's sin and cos, height (m).
   struct FieldPoint {
     double year_dec, sin_lat, cos_lat, sin_lon, cos_lon, h;
+    JulianDate jd;  // the sample's date (the moving Sun's input too)
   };
   /// at()'s first part for t[i] into out[i] and fps[i], i < n: the orbit, D_e_i, and the geodetic point the field
   /// needs, each step for the samples side by side (the same bits as one at a time).
@@ -110,6 +111,9 @@ class Environment {
                 const Vec3* r_sun = nullptr) const;
   /// The moving Sun's position from the Earth at t, m, inertial (the almanac, or linear between the ERFA nodes).
   Vec3 sun_from_earth(double t) const;
+  /// sun_from_earth(t[i]) into out[i], i < n, bit for bit, from the dates fps[i].jd (orbit_and_points'), the
+  /// Almanac's side by side (sun_vectors_by_table).
+  void suns_from_earth(const double* t, const FieldPoint* fps, std::size_t n, Vec3* out) const;
   EnvironmentSettings s_;
   const IgrfModel& igrf_;
   JulianDate jd0_;

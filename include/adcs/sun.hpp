@@ -5,6 +5,8 @@
 // Conventions: input UTC (UT1 = UTC, and TDB ~ UT1 as in [1]); the vector is in the mean-equator-of-date frame of
 //   [1], taken as TEME (the difference is below the formula's accuracy).
 #pragma once
+#include <cstddef>
+
 #include "adcs/time.hpp"
 #include "adcs/types.hpp"
 
@@ -17,5 +19,14 @@ struct SunVector {
 };
 
 SunVector sun_vector(const JulianDate& jd_utc);
+/// The same formula with the sines and cosines of its three angles by table and turn (small_rotation.hpp's
+/// sincos_by_table; M and lambda reduced to one turn first), a third of sun_vector's cost: the moving Sun of the
+/// environment at every sample. Its direction is within 2e-13 rad of sun_vector's and its distance within
+/// 2e-15 relative (the reduction by the double nearest 2 pi moves M and lambda by a few 1e-15 rad; test_sun).
+/// sun_vector stays libm's: the Sun fixed at the epoch (the assignment's) keeps its bits.
+SunVector sun_vector_by_table(const JulianDate& jd_utc);
+/// out[i] = sun_vector_by_table(jd_utc[i]), i < n, bit for bit, each step of the formula for several dates side
+/// by side (their chains of divisions and table turns overlap).
+void sun_vectors_by_table(const JulianDate* jd_utc, std::size_t n, SunVector* out);
 
 }  // namespace adcs

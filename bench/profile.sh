@@ -38,7 +38,7 @@ row "  IGRF (field_ned_nT_batch, or field_ned_nT per point)" "$(count "$tmp/inc.
 row "  orbit (TwoBodyOrbit::at_many / Sgp4::at)" "$(( $(count "$tmp/inc.txt" 'adcs::TwoBodyOrbit::at') + $(count "$tmp/inc.txt" 'adcs::Sgp4::at') ))"
 row "  geodetic latitude and height (ecef_to_geodetic_points)" "$(count "$tmp/inc.txt" 'adcs::ecef_to_geodetic')"
 row "  interpolated stream, its exact knots included (interpolate)" "$(count "$tmp/inc.txt" 'adcs::EnvironmentStream::interpolate')"
-row "  Sun (sun_vector) and shadow (shadow_function)" "$(( $(count "$tmp/inc.txt" 'adcs::sun_vector(') + $(count "$tmp/inc.txt" 'adcs::shadow_function') ))"
+row "  Sun (sun_vector, _by_table, batched) and shadow (shadow_function)" "$(( $(count "$tmp/inc.txt" 'adcs::sun_vector(') + $(count "$tmp/inc.txt" 'adcs::sun_vector_by_table(') + $(count "$tmp/inc.txt" 'adcs::sun_vectors_by_table(') + $(count "$tmp/inc.txt" 'adcs::shadow_function') ))"
 row "main thread: run_simulation" "$(count "$tmp/inc.txt" 'adcs::run_simulation(')"
 row "  plant: RK4 and event location (Plant::advance)" "$(count "$tmp/inc.txt" 'adcs::Plant::advance')"
 row "  flight software (step of the controller)" "$(( $(count "$tmp/inc.txt" 'adcs::SunPointingController::step') + $(count "$tmp/inc.txt" 'adcs::ModedFlightSoftware::step') ))"

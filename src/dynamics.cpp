@@ -88,13 +88,7 @@ void gyrostat_rhs_plain(const BodyParams& p, const HeldInputs& u, double t, cons
   double tx = my * bz - mz * by, ty = mz * bx - mx * bz, tz = mx * by - my * bx;  // m x b_b
   if (u.dist) {  // + the disturbance torques (body_rates' tau_mtq += disturbance_torques(...).sum())
     double d[3];
-    if (held_disturbance_applies(u, t, x)) {  // RK4's first stage: the loop's own evaluation, the same bits
-      d[0] = u.dist0[0];
-      d[1] = u.dist0[1];
-      d[2] = u.dist0[2];
-    } else {
-      disturbance_torque_sum(*u.dist, *u.J_b, c, b_b, u.dist_env, t - u.t0, d);
-    }
+    disturbance_sum_at(u, t, x, c, b_b, d);
     tx += d[0];
     ty += d[1];
     tz += d[2];
@@ -132,6 +126,15 @@ void disturbance_frame(const HeldInputs& u, double t, const double* x, double c[
 
 bool held_disturbance_applies(const HeldInputs& u, double t, const double* x) {
   return u.dist0_valid && t == u.t0 && std::memcmp(x, u.dist0_q, sizeof u.dist0_q) == 0;
+}
+
+void disturbance_sum_at(const HeldInputs& u, double t, const double* x, const double c[4], const double b_b[3],
+                        double sum_b[3]) {
+  if (held_disturbance_applies(u, t, x)) {
+    for (int k = 0; k < 3; ++k) sum_b[k] = u.dist0[k];
+  } else {
+    disturbance_torque_sum(*u.dist, *u.J_b, c, b_b, u.dist_env, t - u.t0, sum_b);
+  }
 }
 
 void gyrostat_rhs_eigen(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot) {

@@ -33,13 +33,7 @@ Rates body_rates(const BodyParams& p, const WheelImperfections& wi, const HeldIn
   if (u.dist) {  // disturbance_torques(u.dist->params, *u.J_b, q.normalized(), b_b, u.dist_env, t - u.t0).sum()
     const double c[4] = {q_to_b.w(), q_to_b.x(), q_to_b.y(), q_to_b.z()};
     double d[3];
-    if (held_disturbance_applies(u, t, x)) {  // RK4's first stage: the loop's own evaluation, the same bits
-      d[0] = u.dist0[0];
-      d[1] = u.dist0[1];
-      d[2] = u.dist0[2];
-    } else {
-      disturbance_torque_sum(*u.dist, *u.J_b, c, b_b.data(), u.dist_env, t - u.t0, d);
-    }
+    disturbance_sum_at(u, t, x, c, b_b.data(), d);
     tau_ext += Vec3(d[0], d[1], d[2]);
   }
   const Mat3& A = wi.axes;
@@ -99,13 +93,7 @@ void gyrostat_rhs_general(const BodyParams& p, const WheelImperfections& wi, con
   double te[3] = {my * b_b[2] - mz * b_b[1], mz * b_b[0] - mx * b_b[2], mx * b_b[1] - my * b_b[0]};  // tau_ext
   if (u.dist) {
     double d[3];
-    if (held_disturbance_applies(u, t, x)) {  // RK4's first stage: the loop's own evaluation, the same bits
-      d[0] = u.dist0[0];
-      d[1] = u.dist0[1];
-      d[2] = u.dist0[2];
-    } else {
-      disturbance_torque_sum(*u.dist, *u.J_b, c, b_b, u.dist_env, t - u.t0, d);
-    }
+    disturbance_sum_at(u, t, x, c, b_b, d);
     for (int k = 0; k < 3; ++k) te[k] += d[k];
   }
   const Mat3& A = wi.axes;

@@ -38,6 +38,7 @@
 
 #include "adcs/error.hpp"
 #include "adcs/units.hpp"
+#include "small_rotation.hpp"
 
 namespace adcs {
 namespace {
@@ -427,7 +428,10 @@ IgrfField IgrfModel::synth(bool sv, double date, int itype, double alt_km, doubl
 }
 
 Vec3 IgrfModel::field_ned_nT(double year_dec, const Geodetic& p) const {
-  return field_ned_nT(year_dec, std::sin(p.lat), std::cos(p.lat), std::sin(p.lon), std::cos(p.lon), p.h);
+  double sin_lat, cos_lat, sin_lon, cos_lon;  // two libm sincos calls were a sixth of the point's time
+  detail::sincos_by_table(p.lat, sin_lat, cos_lat);
+  detail::sincos_by_table(p.lon, sin_lon, cos_lon);
+  return field_ned_nT(year_dec, sin_lat, cos_lat, sin_lon, cos_lon, p.h);
 }
 
 
@@ -637,24 +641,50 @@ void IgrfModel::batch_avx512(std::size_t count, const Points& p, Vec3* b_n_nT) c
 // additions, the same count in both, are most of what is left).
 
 #if SUNSIM_IGRF_LANES && SUNSIM_IGRF_AVX2
-// AVX2 (no FMA), chosen at run time. Compiled for the baseline instruction set (SSE2) the same code is slower
-// than the reference (the 4-wide shuffles), so a CPU without AVX2 runs the reference.
-#define SUNSIM_IGRF_LD4(v, p) std::memcpy(&(v), (p), 4 * sizeof(double))
-__attribute__((target("avx2"))) Vec3 IgrfModel::point_avx2(std::size_t iv, double dt, double alt_km, double st0,
-                                                           double ct0, double cl, double sl) const {
-  using V4 = LanesOf<4>::type;
+// The lanes' pairs (P, P) of the orders of one half of a vector, for the (g, h) pairs: W = 4 (two orders) or 8
+// (four).
+template <int W>
+struct HalfPairs;
+template <>
+struct HalfPairs<4> {
+  using V = LanesOf<4>::type;
+  static SUNSIM_IGRF_INLINE void of(const V& v, int half, V& out) {  // (by reference: no vector in the ABI)
+    out = half ? __builtin_shufflevector(v, v, 2, 2, 3, 3) : __builtin_shufflevector(v, v, 0, 0, 1, 1);
+  }
+};
+template <>
+struct HalfPairs<8> {
+  using V = LanesOf<8>::type;
+  static SUNSIM_IGRF_INLINE void of(const V& v, int half, V& out) {
+    out = half ? __builtin_shufflevector(v, v, 4, 4, 5, 5, 6, 6, 7, 7)
+               : __builtin_shufflevector(v, v, 0, 0, 1, 1, 2, 2, 3, 3);
+  }
+};
+
+// The vectorised single point for W lanes (inlined into point_avx2, W = 4, and point_avx512, W = 8): the
+// recurrence W orders at a time, the terms W / 2 orders at a time. Compiled for the baseline instruction set
+// (SSE2) the same code is slower than the reference (the wide shuffles), so a CPU without AVX2 runs the
+// reference.
+template <int W>
+SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_lanes(std::size_t iv, double dt, double alt_km, double st0, double ct0,
+                                               double cl, double sl) const {
+  using V = typename LanesOf<W>::type;
   using V2 = LanesOf<2>::type;
+  constexpr int G = W / 2;                // orders per vector of (g, h) terms
+  constexpr int chunks = sq_cols / W;     // vectors per row of the recurrence
   // eval_geodetic: geodetic -> geocentric [2], the same function.
   const Geocentric g = to_geocentric(alt_km, st0, ct0);
   const double r = g.r, ct = g.ct, st = g.st, cd = g.cd, sd = g.sd;  // geocentric colatitude
 
   // sum_geocentric<false>(iv, dt, r, st, ct, cl, sl), the same operations.
   constexpr int nmax = degree_capacity;
-  alignas(32) double cs[2 * slots + 2];   // (cos m phi, sin m phi), and a zero pair for m = nmax + 1
-  alignas(32) double mcs[2 * slots + 2];  // (m sin m phi, -m cos m phi), idem
+  // (cos m phi, sin m phi) and (m sin m phi, -m cos m phi), with zero pairs for m = nmax + 1 .. nmax + G - 1 (a
+  // row's last group of orders reads them)
+  alignas(64) double cs[2 * slots + 2 * (G - 1)];
+  alignas(64) double mcs[2 * slots + 2 * (G - 1)];
   longitude_table(nmax, cl, sl, cs, mcs);
-  cs[2 * slots] = cs[2 * slots + 1] = mcs[2 * slots] = mcs[2 * slots + 1] = 0.0;
-  const double* const gh = pairs_.data() + iv * 2 * pair_stride;  // (g, h) per slot
+  for (int i = 2 * slots; i < 2 * slots + 2 * (G - 1); ++i) cs[i] = mcs[i] = 0.0;
+  const double* const gh = pairs_.data() + iv * 2 * pair_stride;  // (g, h) per slot (padded: pair_stride)
   const double* const dgh = gh + pair_stride;                     // (dg, dh) per slot
   // P_n^0 and the diagonal P~_n^n.
   double p0[nmax + 1], diag[nmax + 1];
@@ -667,163 +697,57 @@ __attribute__((target("avx2"))) Vec3 IgrfModel::point_avx2(std::size_t iv, doubl
     p0[n] = rec_a_[k0] * ct * p0[n - 1] - rec_b_[k0] * p0[n >= 2 ? n - 2 : 0];
     if (n >= 2) diag[n] = rec_a_[k0 + n] * st * diag[n - 1];
   }
-  // P~_n^m, m >= 1: row n, chunk c holds m = 4c + 1 .. 4c + 4. The chunks a row reads before they are computed
-  // (rows 4c - 1 and 4c of chunk c) are zeros.
-  const V4 zero = {};
-  V4 pt[nmax + 1][4];
+  // P~_n^m, m >= 1: row n, chunk c holds m = W c + 1 .. W c + W. The chunks a row reads before they are
+  // computed (rows W c - 1 and W c of chunk c) are zeros.
+  const V zero = {};
+  V pt[nmax + 1][chunks];
   pt[0][0] = zero;
   pt[1][0] = zero;
   pt[1][0][0] = 1.0;  // P~_1^1
-  for (int c = 1; c < 4; ++c) pt[4 * c - 1][c] = pt[4 * c][c] = zero;
+  for (int c = 1; c < chunks && W * c <= nmax; ++c) pt[W * c - 1][c] = pt[W * c][c] = zero;
   const double ratio = reference_radius_km / r;
   double rr = ratio * ratio;
   double x = 0, y = 0, z = 0;
   SUNSIM_IGRF_UNROLL
   for (int n = 1; n <= nmax; ++n) {
-    V4 ep[4];  // deriv_e * P~_{n-1}^m
+    V ep[chunks];  // deriv_e * P~_{n-1}^m
     if (n >= 2) {
       SUNSIM_IGRF_UNROLL
-      for (int c = 0; c <= (n - 1) / 4; ++c) {
-        V4 a, b, e;
-        SUNSIM_IGRF_LD4(a, sq_a_.data() + n * sq_cols + 4 * c);
-        SUNSIM_IGRF_LD4(b, sq_b_.data() + n * sq_cols + 4 * c);
-        SUNSIM_IGRF_LD4(e, sq_e_.data() + n * sq_cols + 4 * c);
-        const V4 p1 = pt[n - 1][c];
-        V4 pk = a * ct * p1 - b * pt[n - 2][c];
-        if (c == (n - 1) / 4) pk[(n - 1) % 4] = diag[n];
+      for (int c = 0; c <= (n - 1) / W; ++c) {
+        V a, b, e;
+        std::memcpy(&a, sq_a_.data() + n * sq_cols + W * c, sizeof a);
+        std::memcpy(&b, sq_b_.data() + n * sq_cols + W * c, sizeof b);
+        std::memcpy(&e, sq_e_.data() + n * sq_cols + W * c, sizeof e);
+        const V p1 = pt[n - 1][c];
+        V pk = a * ct * p1 - b * pt[n - 2][c];
+        if (c == (n - 1) / W) pk[(n - 1) % W] = diag[n];
         pt[n][c] = pk;
         ep[c] = e * p1;
       }
     }
     V2 s = {0.0, 0.0}, east = {0.0, 0.0}, w = {0.0, 0.0};  // S, the east sum and W (g, h parts)
     SUNSIM_IGRF_UNROLL
-    for (int q = 0; 2 * q + 1 <= n; ++q) {  // orders m and m + 1
-      const int m = 2 * q + 1;
+    for (int q = 0; G * q + 1 <= n; ++q) {  // orders m .. m + G - 1
+      const int m = G * q + 1;
       const int k = slot(n, m);
-      const V4 pv = pt[n][q / 2];
-      const V4 pkd = q % 2 ? __builtin_shufflevector(pv, pv, 2, 2, 3, 3) : __builtin_shufflevector(pv, pv, 0, 0, 1, 1);
-      V4 g, dg, csv, mcv;
-      SUNSIM_IGRF_LD4(g, gh + 2 * k);
-      SUNSIM_IGRF_LD4(dg, dgh + 2 * k);
-      SUNSIM_IGRF_LD4(csv, cs + 2 * m);
-      SUNSIM_IGRF_LD4(mcv, mcs + 2 * m);
-      const V4 ghv = g + dt * dg;  // [1, Eq. 2]
-      const V4 ghc = ghv * csv;
-      const V4 ts = ghc * pkd;
-      const V4 te = ghv * mcv * pkd;
-      s += V2{ts[0], ts[1]};
-      east += V2{te[0], te[1]};
+      V pkd, epd;
+      HalfPairs<W>::of(pt[n][q / 2], q % 2, pkd);
+      V gv, dg, csv, mcv;
+      std::memcpy(&gv, gh + 2 * k, sizeof gv);
+      std::memcpy(&dg, dgh + 2 * k, sizeof dg);
+      std::memcpy(&csv, cs + 2 * m, sizeof csv);
+      std::memcpy(&mcv, mcs + 2 * m, sizeof mcv);
+      const V ghv = gv + dt * dg;  // [1, Eq. 2]
+      const V ghc = ghv * csv;
+      const V ts = ghc * pkd;
+      const V te = ghv * mcv * pkd;
+      V tw = zero;
       if (m < n) {
-        const V4 ev = ep[q / 2];
-        const V4 epd =
-            q % 2 ? __builtin_shufflevector(ev, ev, 2, 2, 3, 3) : __builtin_shufflevector(ev, ev, 0, 0, 1, 1);
-        const V4 tw = ghc * epd;
-        w += V2{tw[0], tw[1]};
-        if (m + 1 < n) w += V2{tw[2], tw[3]};
-      }
-      if (m + 1 <= n) {
-        s += V2{ts[2], ts[3]};
-        east += V2{te[2], te[3]};
-      }
-    }
-    const double s_n = s[0] + s[1];
-    const int k0 = slot(n, 0);
-    const double g0 = gh[2 * k0] + dt * dgh[2 * k0];
-    const double xn = n * ct * s_n - (w[0] + w[1]) - g0 * deriv_0_[n] * st * pt[n][0][0];
-    const double zn = g0 * p0[n] + st * s_n;
-    rr *= ratio;  // (a/r)^(n+2)
-    x += rr * xn;
-    y += rr * (east[0] + east[1]);
-    z -= rr * (n + 1) * zn;
-  }
-  return Vec3(x * cd + z * sd, y, z * cd - x * sd);  // back to the geodetic frame [2]
-}
-
-// The same for AVX-512F (no FMA either), chosen at run time where the CPU has it: the recurrence eight orders at
-// a time (a row of degree 13 in two vectors, not four) and the terms four orders at a time, each order's terms
-// still added to the accumulators one after the other in the reference's order. The (g, h) loads of a row's
-// last quad run up to three slots past the row (into the next row, or the padding after the last): their lanes
-// are never added.
-#define SUNSIM_IGRF_LD8(v, p) std::memcpy(&(v), (p), 8 * sizeof(double))
-__attribute__((target("avx512f"))) Vec3 IgrfModel::point_avx512(std::size_t iv, double dt, double alt_km,
-                                                               double st0, double ct0, double cl,
-                                                               double sl) const {
-  using V8 = LanesOf<8>::type;
-  using V2 = LanesOf<2>::type;
-  const Geocentric g = to_geocentric(alt_km, st0, ct0);
-  const double r = g.r, ct = g.ct, st = g.st, cd = g.cd, sd = g.sd;
-
-  constexpr int nmax = degree_capacity;
-  alignas(64) double cs[2 * slots + 6];   // (cos m phi, sin m phi), and zero pairs for m = nmax + 1 .. nmax + 3
-  alignas(64) double mcs[2 * slots + 6];  // (m sin m phi, -m cos m phi), idem
-  longitude_table(nmax, cl, sl, cs, mcs);
-  for (int i = 2 * slots; i < 2 * slots + 6; ++i) cs[i] = mcs[i] = 0.0;
-  const double* const gh = pairs_.data() + iv * 2 * pair_stride;
-  const double* const dgh = gh + pair_stride;
-  double p0[nmax + 1], diag[nmax + 1];
-  p0[0] = 1.0;
-  diag[0] = 0.0;
-  diag[1] = 1.0;
-  SUNSIM_IGRF_UNROLL
-  for (int n = 1; n <= nmax; ++n) {
-    const int k0 = slot(n, 0);
-    p0[n] = rec_a_[k0] * ct * p0[n - 1] - rec_b_[k0] * p0[n >= 2 ? n - 2 : 0];
-    if (n >= 2) diag[n] = rec_a_[k0 + n] * st * diag[n - 1];
-  }
-  // P~_n^m, m >= 1: row n, chunk c holds m = 8c + 1 .. 8c + 8; rows 7 and 8 of chunk 1 are read before it is
-  // computed (from row 9 on): zeros.
-  const V8 zero = {};
-  V8 pt[nmax + 1][2];
-  pt[0][0] = zero;
-  pt[1][0] = zero;
-  pt[1][0][0] = 1.0;  // P~_1^1
-  pt[7][1] = pt[8][1] = zero;
-  const double ratio = reference_radius_km / r;
-  double rr = ratio * ratio;
-  double x = 0, y = 0, z = 0;
-  SUNSIM_IGRF_UNROLL
-  for (int n = 1; n <= nmax; ++n) {
-    V8 ep[2];  // deriv_e * P~_{n-1}^m
-    if (n >= 2) {
-      SUNSIM_IGRF_UNROLL
-      for (int c = 0; c <= (n - 1) / 8; ++c) {
-        V8 a, b, e;
-        SUNSIM_IGRF_LD8(a, sq_a_.data() + n * sq_cols + 8 * c);
-        SUNSIM_IGRF_LD8(b, sq_b_.data() + n * sq_cols + 8 * c);
-        SUNSIM_IGRF_LD8(e, sq_e_.data() + n * sq_cols + 8 * c);
-        const V8 p1 = pt[n - 1][c];
-        V8 pk = a * ct * p1 - b * pt[n - 2][c];
-        if (c == (n - 1) / 8) pk[(n - 1) % 8] = diag[n];
-        pt[n][c] = pk;
-        ep[c] = e * p1;
-      }
-    }
-    V2 s = {0.0, 0.0}, east = {0.0, 0.0}, w = {0.0, 0.0};
-    SUNSIM_IGRF_UNROLL
-    for (int q = 0; 4 * q + 1 <= n; ++q) {  // orders m .. m + 3
-      const int m = 4 * q + 1;
-      const int k = slot(n, m);
-      const V8 pv = pt[n][q / 2];
-      const V8 pkd = q % 2 ? __builtin_shufflevector(pv, pv, 4, 4, 5, 5, 6, 6, 7, 7)
-                           : __builtin_shufflevector(pv, pv, 0, 0, 1, 1, 2, 2, 3, 3);
-      V8 gv, dg, csv, mcv;
-      SUNSIM_IGRF_LD8(gv, gh + 2 * k);
-      SUNSIM_IGRF_LD8(dg, dgh + 2 * k);
-      SUNSIM_IGRF_LD8(csv, cs + 2 * m);
-      SUNSIM_IGRF_LD8(mcv, mcs + 2 * m);
-      const V8 ghv = gv + dt * dg;  // [1, Eq. 2]
-      const V8 ghc = ghv * csv;
-      const V8 ts = ghc * pkd;
-      const V8 te = ghv * mcv * pkd;
-      V8 tw = zero;
-      if (m < n) {
-        const V8 ev = ep[q / 2];
-        const V8 epd = q % 2 ? __builtin_shufflevector(ev, ev, 4, 4, 5, 5, 6, 6, 7, 7)
-                             : __builtin_shufflevector(ev, ev, 0, 0, 1, 1, 2, 2, 3, 3);
+        HalfPairs<W>::of(ep[q / 2], q % 2, epd);
         tw = ghc * epd;
       }
       SUNSIM_IGRF_UNROLL
-      for (int j = 0; j < 4; ++j) {  // order m + j, the reference's next term of each sum
+      for (int j = 0; j < G; ++j) {  // order m + j: the reference's next term of each sum
         if (m + j > n) break;
         s += V2{ts[2 * j], ts[2 * j + 1]};
         east += V2{te[2 * j], te[2 * j + 1]};
@@ -842,8 +766,16 @@ __attribute__((target("avx512f"))) Vec3 IgrfModel::point_avx512(std::size_t iv, 
   }
   return Vec3(x * cd + z * sd, y, z * cd - x * sd);  // back to the geodetic frame [2]
 }
-#undef SUNSIM_IGRF_LD8
-#undef SUNSIM_IGRF_LD4
+
+// AVX2 and AVX-512F (no FMA either), chosen at run time where the CPU has them.
+__attribute__((target("avx2"))) Vec3 IgrfModel::point_avx2(std::size_t iv, double dt, double alt_km, double st,
+                                                           double ct, double cl, double sl) const {
+  return point_lanes<4>(iv, dt, alt_km, st, ct, cl, sl);
+}
+__attribute__((target("avx512f"))) Vec3 IgrfModel::point_avx512(std::size_t iv, double dt, double alt_km,
+                                                               double st, double ct, double cl, double sl) const {
+  return point_lanes<8>(iv, dt, alt_km, st, ct, cl, sl);
+}
 #define SUNSIM_IGRF_POINT_AVX2 1
 #else
 Vec3 IgrfModel::point_avx2(std::size_t iv, double dt, double alt_km, double st, double ct, double cl,

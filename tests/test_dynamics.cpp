@@ -213,6 +213,22 @@ void random_inputs(std::mt19937_64& rng, std::normal_distribution<double>& n01, 
   for (int k = 7; k < 10; ++k) x[k] *= 500.0;
 }
 
+/// Every disturbance torque on: a residual dipole, a box of faces and, with `tilted`, a face off the body axes
+/// (its cosine a dot product; the box's an axis' component).
+DisturbanceParams every_disturbance(bool tilted) {
+  DisturbanceParams dist;
+  dist.gravity_gradient = dist.residual_dipole = dist.srp = dist.aero.enabled = true;
+  dist.rmd.m_b = Vec3(0.02, -0.01, 0.03);
+  dist.faces = box_faces(Vec3(0.6, 0.8, 1.0), Vec3(0.02, -0.01, 0.05), 0.6, 0.3, 0.1);
+  if (tilted) {
+    Face f = dist.faces[2];
+    f.normal_b = Vec3(0.6, -0.48, 0.64);
+    f.cp_b = Vec3(0.3, 0.2, -0.4);
+    dist.faces.push_back(f);
+  }
+  return dist;
+}
+
 /// gyrostat_rhs against gyrostat_rhs_eigen over `bodies` random inertias of 1000 random states and inputs each,
 /// every clamp pattern (with `dist`, every disturbance torque's environment random too): the states whose
 /// right-hand sides differ in at least one bit, of `states`.
@@ -248,14 +264,7 @@ TEST_CASE("the scalar right-hand side gives the bits of its Eigen statement", "[
 }
 
 TEST_CASE("the scalar right-hand side with disturbance torques gives the bits of its Eigen statement", "[dynamics]") {
-  DisturbanceParams dist;  // every torque on
-  dist.gravity_gradient = dist.residual_dipole = dist.srp = dist.aero.enabled = true;
-  dist.rmd.m_b = Vec3(0.02, -0.01, 0.03);
-  dist.faces = box_faces(Vec3(0.6, 0.8, 1.0), Vec3(0.02, -0.01, 0.05), 0.6, 0.3, 0.1);
-  Face tilted = dist.faces[2];  // a face off the body axes (its cosine a dot product; the box's an axis' component)
-  tilted.normal_b = Vec3(0.6, -0.48, 0.64);
-  tilted.cp_b = Vec3(0.3, 0.2, -0.4);
-  dist.faces.push_back(tilted);
+  const DisturbanceParams dist = every_disturbance(true);
   const DisturbanceTerms terms(dist);
   long states = 0;
   const long differing = rhs_differing(43, 100, &terms, states);
@@ -268,13 +277,7 @@ TEST_CASE("the scalar general right-hand side gives the bits of its Eigen statem
   // 200 bodies of random inertia, rotor inertia, misaligned axes (up to ~3 deg) and friction (Coulomb, viscous,
   // Stribeck), 500 random states and inputs each, every clamp pattern; every other body with every disturbance
   // torque on (a box and a tilted face). memcmp: the sign of a zero and every last bit.
-  DisturbanceParams dist;
-  dist.gravity_gradient = dist.residual_dipole = dist.srp = dist.aero.enabled = true;
-  dist.rmd.m_b = Vec3(0.02, -0.01, 0.03);
-  dist.faces = box_faces(Vec3(0.6, 0.8, 1.0), Vec3(0.02, -0.01, 0.05), 0.6, 0.3, 0.1);
-  Face tilted = dist.faces[2];
-  tilted.normal_b = Vec3(0.6, -0.48, 0.64);
-  dist.faces.push_back(tilted);
+  const DisturbanceParams dist = every_disturbance(true);
   const DisturbanceTerms terms(dist);
   std::mt19937_64 rng(45);
   std::normal_distribution<double> n01(0.0, 1.0);
@@ -317,10 +320,7 @@ TEST_CASE("the right-hand side takes the held disturbance sum at t0 and its stat
   // (every torque on), scalar and general right-hand sides: at (t0, x) the held sum gives the bits of the
   // evaluation; a poisoned sum (1 N m) shows it is taken there, and not at t0 + 0.05 s, nor for a quaternion one
   // ulp away.
-  DisturbanceParams dist;
-  dist.gravity_gradient = dist.residual_dipole = dist.srp = dist.aero.enabled = true;
-  dist.rmd.m_b = Vec3(0.02, -0.01, 0.03);
-  dist.faces = box_faces(Vec3(0.6, 0.8, 1.0), Vec3(0.02, -0.01, 0.05), 0.6, 0.3, 0.1);
+  const DisturbanceParams dist = every_disturbance(false);
   const DisturbanceTerms terms(dist);
   std::mt19937_64 rng(44);
   std::normal_distribution<double> n01(0.0, 1.0);

@@ -65,6 +65,10 @@ struct HeldInputs {
 void disturbance_frame(const HeldInputs& u, double t, const double* x, double c[4], double b_b[3]);
 /// Whether u's held disturbance sum (dist0) applies to (t, x): t == t0 and x's quaternion has dist0_q's bits.
 bool held_disturbance_applies(const HeldInputs& u, double t, const double* x);
+/// The disturbance torques' sum at (t, x) from the frame (c, b_b) of disturbance_frame (u.dist set): the held sum
+/// where it applies (RK4's first stage: the loop's own evaluation, the same bits), else disturbance_torque_sum.
+void disturbance_sum_at(const HeldInputs& u, double t, const double* x, const double c[4], const double b_b[3],
+                        double sum_b[3]);
 
 /// The right-hand side at time t. Assumes a finite state; q need not be exactly unit (it is normalised).
 void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot);

@@ -99,7 +99,9 @@ class IgrfModel {
   /// Hot path of the simulation: the main field b_n in nT, in the NED frame at a geodetic point (lat, lon in rad,
   /// h in m) = synth(false, year_dec, 1, h/1000, 90 - lat_deg, lon_deg). Inputs are NOT checked (assumed
   /// valid: finite, |lat| <= pi/2, h > -b; a date outside the table's range extends its first or last interval).
-  /// No allocation, no file access, no trig call per order m.
+  /// No allocation, no file access, no trig call per order m; the latitude's and longitude's sines and cosines
+  /// by table and turn (small_rotation.hpp's sincos_by_table, within an ulp of libm's; beyond |x| = 6.5 rad,
+  /// libm's), then the overload below.
   Vec3 field_ned_nT(double year_dec, const Geodetic& p) const;
   /// The same from the sines and cosines of the geodetic latitude and longitude and the height h_m (m), for a
   /// caller that has them already (the simulation's environment step): no trigonometry here.
@@ -182,6 +184,10 @@ class IgrfModel {
   /// time, every sum added in the reference's order.
   Vec3 point_avx2(std::size_t iv, double dt, double alt_km, double sin_th, double cos_th, double cos_lon,
                   double sin_lon) const;
+  /// Their code, for W = 4 or 8 lanes (defined in igrf.cpp only, inlined into each).
+  template <int W>
+  Vec3 point_lanes(std::size_t iv, double dt, double alt_km, double sin_th, double cos_th, double cos_lon,
+                   double sin_lon) const;
   /// The same for AVX-512F: the recurrence eight orders at a time, the terms four orders at a time.
   Vec3 point_avx512(std::size_t iv, double dt, double alt_km, double sin_th, double cos_th, double cos_lon,
                     double sin_lon) const;

@@ -88,9 +88,12 @@ else()
     # right-hand side and RK4 (dynamics.cpp, integrator.cpp) only if none fuses one (with an FMA target,
     # -march=native)
     # (disturbances.cpp: the disturbance torques' scalar statement in the plant's right-hand side, which must
-    # give their Eigen statement's bits)
+    # give their Eigen statement's bits; gyrostat_general.cpp: the general right-hand side's, likewise; sun.cpp
+    # and sgp4.cpp: the sines by table and turn, src/small_rotation.hpp, the same bits wherever they are inlined)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/plant_lanes.cpp ${PROJECT_SOURCE_DIR}/src/dynamics.cpp
                                 ${PROJECT_SOURCE_DIR}/src/integrator.cpp ${PROJECT_SOURCE_DIR}/src/disturbances.cpp
+                                ${PROJECT_SOURCE_DIR}/src/gyrostat_general.cpp ${PROJECT_SOURCE_DIR}/src/sun.cpp
+                                ${PROJECT_SOURCE_DIR}/src/sgp4.cpp
                                 PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   endif()
   # lanes/avx.cpp alone is compiled for AVX (4 lanes in a 256-bit register; no FMA: the scalar code's roundings),
@@ -108,7 +111,9 @@ else()
     target_precompile_headers(adcs PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <string> <vector> <sstream>)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp ${PROJECT_SOURCE_DIR}/src/plant_lanes.cpp
                                 ${PROJECT_SOURCE_DIR}/src/dynamics.cpp ${PROJECT_SOURCE_DIR}/src/integrator.cpp
-                                ${PROJECT_SOURCE_DIR}/src/disturbances.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+                                ${PROJECT_SOURCE_DIR}/src/disturbances.cpp ${PROJECT_SOURCE_DIR}/src/gyrostat_general.cpp
+                                ${PROJECT_SOURCE_DIR}/src/sun.cpp ${PROJECT_SOURCE_DIR}/src/sgp4.cpp
+                                PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
   # Position-independent, so that the Python module can link this very library (SUNSIM_PREBUILT_ADCS); without
   # semantic interposition calls inside the library stay direct and inlinable as in PIE code (a campaign case:

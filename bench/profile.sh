@@ -23,8 +23,9 @@ callgrind_annotate --inclusive=no --threshold=100 "$tmp/cg.out" >"$tmp/self.txt"
 total=$(awk '/PROGRAM TOTALS/ { gsub(",", "", $1); print $1; exit }' "$tmp/inc.txt")
 # count FILE PATTERN: the largest count of a line whose function matches PATTERN (the outermost frame)
 count() { awk -v p="$2" 'index($0, p) { gsub(",", "", $1); if ($1 + 0 > m) m = $1 + 0 } END { print m + 0 }' "$1"; }
-# libm: the self counts of the functions of glibc's math library (sources under ./math/: sincos, atan2, log, ...)
-libm=$(awk '/%\)  *\.\/math\// { gsub(",", "", $1); s += $1 } END { print s + 0 }' "$tmp/self.txt")
+# libm: the self counts of the functions of glibc's math library (sincos, atan2, log, ...): its sources' paths
+# (./math/..., with glibc's debug information) or its object's name (without it)
+libm=$(awk '/%\)  *\.\/math\// || /libm\.so/ { gsub(",", "", $1); s += $1 } END { print s + 0 }' "$tmp/self.txt")
 row() { printf "| %-58s | %8.0f | %5.1f %% |\n" "$1" "$(awk -v c="$2" -v n="$steps" 'BEGIN { print c / n }')" \
         "$(awk -v c="$2" -v t="$total" 'BEGIN { print 100 * c / t }')"; }
 echo "profile of $(basename "$config") ${3:-}, ${dur} s (${steps} control steps), callgrind instructions (all threads)"
@@ -38,7 +39,10 @@ row "  IGRF (field_ned_nT_batch, or field_ned_nT per point)" "$(count "$tmp/inc.
 row "  orbit (TwoBodyOrbit::at_many / Sgp4::at)" "$(( $(count "$tmp/inc.txt" 'adcs::TwoBodyOrbit::at') + $(count "$tmp/inc.txt" 'adcs::Sgp4::at') ))"
 row "  geodetic latitude and height (ecef_to_geodetic_points)" "$(count "$tmp/inc.txt" 'adcs::ecef_to_geodetic')"
 row "  interpolated stream, its exact knots included (interpolate)" "$(count "$tmp/inc.txt" 'adcs::EnvironmentStream::interpolate')"
-row "  Sun (sun_vector, _by_table, batched) and shadow (shadow_function)" "$(( $(count "$tmp/inc.txt" 'adcs::sun_vector(') + $(count "$tmp/inc.txt" 'adcs::sun_vector_by_table(') + $(count "$tmp/inc.txt" 'adcs::sun_vectors_by_table(') + $(count "$tmp/inc.txt" 'adcs::shadow_function') ))"
+sun=$(( $(count "$tmp/inc.txt" 'adcs::sun_vector(') + $(count "$tmp/inc.txt" 'adcs::sun_vector_by_table(') +
+        $(count "$tmp/inc.txt" 'adcs::sun_vectors_by_table(') ))
+row "  Sun (sun_vector, _by_table, batched) and shadow (shadow_function)" \
+    "$(( sun + $(count "$tmp/inc.txt" 'adcs::shadow_function') ))"
 row "main thread: run_simulation" "$(count "$tmp/inc.txt" 'adcs::run_simulation(')"
 row "  plant: RK4 and event location (Plant::advance)" "$(count "$tmp/inc.txt" 'adcs::Plant::advance')"
 row "  flight software (step of the controller)" "$(( $(count "$tmp/inc.txt" 'adcs::SunPointingController::step') + $(count "$tmp/inc.txt" 'adcs::ModedFlightSoftware::step') ))"

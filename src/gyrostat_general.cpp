@@ -65,7 +65,7 @@ void gyrostat_rhs_general_eigen(const BodyParams& p, const WheelImperfections& w
 }
 
 // The right-hand side written out in scalars: the statements of body_rates and gyrostat_rhs_general_eigen above
-// with Eigen's order of operations kept exactly, so the same bits (test_gyrostat_general compares them over random
+// with Eigen's order of operations kept exactly, so the same bits (tests/test_dynamics.cpp compares them over random
 // states, axes, friction, every clamp pattern, with and without disturbance torques), without Eigen's
 // temporaries. Eigen 3.4's orders (SSE2 pairs), as dynamics.cpp's scalar right-hand side: a 3x3 matrix times a
 // vector ((a0 + a1) + a2) in rows 0 and 1 and a0 + (a1 + a2) in row 2; the transposed matrix times a vector

@@ -635,10 +635,11 @@ void IgrfModel::batch_avx512(std::size_t count, const Points& p, Vec3* b_n_nT) c
 // The recurrence's lanes beyond the row (m >= n) have zero factors, so they hold zeros; a lane that the
 // reference fills from another slot times a zero factor (rec_b = 0 for m = n - 1) may hold a zero of the other
 // sign, which changes no sum (an accumulator starting at +0 never becomes -0, and x + (+-0) = x otherwise).
-// No fused multiply-add (-ffp-contract=off, and the AVX2 and AVX-512F targets have no FMA). Compiled for AVX2
-// (point_avx2) and AVX-512F (point_avx512), chosen at run time as the batched kernels are; a CPU without AVX2
-// runs the reference. bench_igrf side by side: AVX2 0.182, AVX-512 0.172 us a point (the sums' order-by-order
-// additions, the same count in both, are most of what is left).
+// No fused multiply-add: this file's -ffp-contract=off (CMakeLists.txt) is what keeps them out (the AVX2 target
+// has no FMA, but AVX-512F's instruction set holds it). Compiled for AVX2 (point_avx2) and AVX-512F
+// (point_avx512), chosen at run time as the batched kernels are; a CPU without AVX2 runs the reference.
+// bench_igrf side by side: AVX2 0.173-0.189, AVX-512 0.159-0.176 us a point (the sums' order-by-order additions,
+// the same count in both, are most of what is left).
 
 #if SUNSIM_IGRF_LANES && SUNSIM_IGRF_AVX2
 // The lanes' pairs (P, P) of the orders of one half of a vector, for the (g, h) pairs: W = 4 (two orders) or 8
@@ -767,7 +768,7 @@ SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_lanes(std::size_t iv, double dt, double
   return Vec3(x * cd + z * sd, y, z * cd - x * sd);  // back to the geodetic frame [2]
 }
 
-// AVX2 and AVX-512F (no FMA either), chosen at run time where the CPU has them.
+// AVX2 and AVX-512F (no fused multiply-add: -ffp-contract=off), chosen at run time where the CPU has them.
 __attribute__((target("avx2"))) Vec3 IgrfModel::point_avx2(std::size_t iv, double dt, double alt_km, double st,
                                                            double ct, double cl, double sl) const {
   return point_lanes<4>(iv, dt, alt_km, st, ct, cl, sl);

@@ -29,11 +29,13 @@ inline void turn_by_small_angle(double& s, double& c, double d) {
 }
 
 /// The sine and cosine of an angle in [-sincos_table_max, sincos_table_max] (beyond: libm's), from a table of
-/// libm's sin and cos at the multiples k / 64 of [0, sincos_table_max + 1/128] turned by the rest d = |x| - k / 64
-/// (exact: the two are within a factor of two; |d| <= 1/128), the sign of a negative x's sine restored after
-/// (sin is odd, cos even). A pure function of x: the same bits wherever and in whatever order it is called. Its
-/// error against the true values is libm's at k / 64 (about half an ulp) plus the turn's few roundings
-/// (tests/test_small_rotation.cpp measures it against libm at 2 million angles: within 2 ulp of 1).
+/// libm's sin and cos at the multiples k / 64 of [0, sincos_table_max + 1/64] turned by the rest d = |x| - k / 64
+/// (exact: the two are within a factor of two; |d| <= 1/128, to the rounding of |x| 64 + 1/2), the sign of a
+/// negative x's sine restored after (sin is odd, cos even). A pure function of x: the same bits wherever and in
+/// whatever order it is called (its callers' files are compiled with -ffp-contract=off). Its error against the
+/// true values is libm's at k / 64 (about half an ulp) plus the turn's few roundings: absolute, within 1.1e-16
+/// of libm's at 2 million angles (tests/test_small_rotation.cpp); near a zero of sin or cos that is many ulps of
+/// the small value itself.
 inline constexpr double sincos_table_max = 6.5;  // rad: 2 pi and a little, the reduced angles of SGP4 and the Sun
 inline constexpr int sincos_table_size = static_cast<int>(sincos_table_max * 64) + 2;
 

@@ -327,7 +327,8 @@ TEST_CASE("igrf: IGRF-14 loads with the same code and agrees with IGRF-13 up to 
 
 TEST_CASE("igrf: field_ned_nT equals synth(itype 1)", "[igrf]") {
   // Numbers: synth(false, year, 1, h/1000, 90 - lat_deg, lon_deg) on a grid of points and dates.
-  // Tolerance 1e-9 nT: the two differ only by the rounding of the colatitude (1e-16 rad x 1e5 nT/rad).
+  // Tolerance 1e-9 nT: the two differ by the rounding of the colatitude and by field_ned_nT's sines by table
+  // (1e-16 rad x 1e5 nT/rad).
   const IgrfModel model = IgrfModel::load(igrf13_path);
   using adcs::units::deg;
   for (double year : {1931.2, 1999.0, 2022.42, 2026.5}) {

@@ -107,8 +107,9 @@ TEST_CASE("csv_row fills one value per column", "[output]") {
 TEST_CASE("the CSV's text is each value's own, whether formatted, kept from the row before or a twin's", "[output]") {
   // CsvWriter copies the text of a value with the bits of the row before, and of one with the bits of its twin
   // column in the row (the ideal sensors' readings are the truth's; the disturbance sum is the gravity gradient
-  // alone; the pitch and roll against PEF are those against TEME). Rows where those hold, where they miss by one ulp, and where the twin holds another column's bits:
-  // every field of the file must be std::to_chars's text of csv_row's value.
+  // alone; the pitch and roll against PEF are those against TEME). Rows where those hold, where they miss by one
+  // ulp, and where the twin holds another column's bits: every field of the file must be std::to_chars's text of
+  // csv_row's value.
   const std::string d = tmpdir(), p = d + "/t.csv";
   Scenario sc;
   sc.name = "t";

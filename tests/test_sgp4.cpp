@@ -278,7 +278,8 @@ TEST_CASE("at_minutes keeps its bits (a regression anchor)", "[sgp4]") {
   // A regression anchor: the batched test above compares the code with itself, and the verification test's
   // 2e-7 km could not see a change in the last bits. FNV-1a 64 of the error code and every bit of r and v,
   // every case of SGP4-VER.TLE at -1490 to 5960 min in steps of 37.25 (6 633 states, 760 of them errors). The
-  // value of the commit that took the near-Earth angles' sines from a table and a turn (detail::sincos_by_table:
+  // value of the commit that took the angles' sines from a table and a turn (detail::sincos_by_table; xmdf's
+  // near-Earth, argpp's, u's and xnode's for deep space too:
   // re-based then, by design; the test below holds it to a612fba's states); before it 0x01986f932dac410d (the
   // Kepler, short-period and secular sines carried), and until then fc2efc2's one-piece propagator's,
   // 0x4526322d78dec2c8, which the phases (propagate_many) kept.

@@ -5,7 +5,9 @@
 //    away, and the midpoints (k + 1/2) / 64 where the nearest entry changes: the largest difference is below
 //    2.3e-16 (tolerance: the entry's and the result's roundings, half an ulp each, and the turn's few roundings
 //    of values below 1: about one ulp of 1, 2.2e-16; measured 1.1e-16, printed).
-// 2. The closed form sin^2 + cos^2 = 1 within 4.5e-16 (the two errors above, doubled by the squares).
+// 2. The closed form sin^2 + cos^2 = 1 within 6.7e-16, three ulps of 1 (each of s, c within 1.1e-16 of a value
+//    whose squares sum to 1 within an ulp, so 2 (|s| + |c|) 1.1e-16 <= 3.1e-16 more, and the squares' and the
+//    sum's own roundings; measured 4.4e-16, printed).
 // 3. Odd and even exactly (sin(-x) = -sin x, cos(-x) = cos x, bit for bit: a negative angle is its magnitude's),
 //    sin(-0) = -0; beyond the range and for NaN, libm's own values bit for bit.
 #include <catch2/catch.hpp>
@@ -46,7 +48,7 @@ TEST_CASE("sincos_by_table is libm's sin and cos within an ulp of 1 over its ran
                                << max_dc << ", max |sin^2 + cos^2 - 1| " << max_unit);
   CHECK(max_ds < 2.3e-16);
   CHECK(max_dc < 2.3e-16);
-  CHECK(max_unit < 4.5e-16);
+  CHECK(max_unit < 6.7e-16);
 }
 
 TEST_CASE("sincos_by_table is odd and even exactly, and libm's beyond its range", "[small_rotation]") {

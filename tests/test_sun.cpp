@@ -9,9 +9,9 @@
 //   5. `sunsim sun --utc 2022-06-04T11:00:00` prints the same numbers (17 significant digits); bad input exits 3.
 //   6. sun_vector_by_table (the environment's moving Sun: the sines by table and turn) against sun_vector every
 //      7 days + hours over 1950..2050 and every 10 s of the run's day: direction within 2e-13 rad, distance
-//      within 2e-15 relative (bounds: the reduction of M and lambda (up to ~700 rad) by the double nearest 2 pi,
-//      2.4e-16 rad a turn, moves them by up to 3e-14 rad, and the ~0.02 deg/deg terms carry that into lambda;
-//      the turns' roundings are 1e-16); Vallado's example through it too. Its batched form
+//      within 2e-15 relative (bounds: lambda is up to ~320 rad in those years, its ulp 5.7e-14; the table's and
+//      the reduction's ~1e-14 in sin M, carried into lambda by its 1.9 deg/rad term, flips a few of those ulps;
+//      measured 6.8e-14 at these dates, 1.3e-13 with denser sampling by a review); Vallado's example too. Its batched form
 //      (sun_vectors_by_table) gives its bits for 1 000 dates over 30 years.
 // Sources:
 //   [V] Vallado (2013), Alg. 29 and Ex. 5-1 (p. 280): JD_UT1 = 2453827.5, r = 0.9771945 I + 0.1924424 J +

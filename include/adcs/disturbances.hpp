@@ -58,6 +58,7 @@ DisturbanceTorques disturbance_torques(const DisturbanceParams& p, const Mat3& J
 /// zero alike, so the component is taken for the product.
 struct DisturbanceTerms {
   explicit DisturbanceTerms(const DisturbanceParams& p);
+  DisturbanceTerms(DisturbanceParams&&) = delete;  // p must outlive the terms, unchanged (its switches are read)
   struct FaceTerms {
     double area, n[3], cp[3];
     double c_spec, one_minus_spec, diff_third;  // c_spec, 1 - c_spec, c_diff / 3

@@ -100,8 +100,8 @@ class IgrfModel {
   /// h in m) = synth(false, year_dec, 1, h/1000, 90 - lat_deg, lon_deg). Inputs are NOT checked (assumed
   /// valid: finite, |lat| <= pi/2, h > -b; a date outside the table's range extends its first or last interval).
   /// No allocation, no file access, no trig call per order m; the latitude's and longitude's sines and cosines
-  /// by table and turn (small_rotation.hpp's sincos_by_table, within an ulp of libm's; beyond |x| = 6.5 rad,
-  /// libm's), then the overload below.
+  /// by table and turn (small_rotation.hpp's sincos_by_table, within 1.1e-16 of libm's, absolute; beyond |x| =
+  /// 6.5 rad, libm's), then the overload below.
   Vec3 field_ned_nT(double year_dec, const Geodetic& p) const;
   /// The same from the sines and cosines of the geodetic latitude and longitude and the height h_m (m), for a
   /// caller that has them already (the simulation's environment step): no trigonometry here.
@@ -136,8 +136,9 @@ class IgrfModel {
   /// does, else the reference); scalar and portable: the reference, the single-point code as it was before the
   /// vectorised one (eval_geodetic<false>, also synth's code); avx2: the vectorised single point (a Legendre row
   /// four orders at a time, the terms two orders at a time, the sums in the reference's order), compiled for
-  /// AVX2 without FMA; avx512: the same eight and four orders at a time, for AVX-512F without FMA. Throws
-  /// ConfigError when a forced kernel does not run on this CPU.
+  /// AVX2 without FMA; avx512: the same eight and four orders at a time, for AVX-512F (its FMA left unused:
+  /// igrf.cpp is compiled with -ffp-contract=off). Throws ConfigError when a forced kernel does not run on this
+  /// CPU.
   /// (field_ned_nT_batch's `scalar`, by contrast, is field_ned_nT point by point, i.e. this function's
   /// `automatic`: the same bits either way.)
   Vec3 field_ned_nT(double year_dec, double sin_lat, double cos_lat, double sin_lon, double cos_lon, double h_m,

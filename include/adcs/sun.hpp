@@ -21,8 +21,10 @@ struct SunVector {
 SunVector sun_vector(const JulianDate& jd_utc);
 /// The same formula with the sines and cosines of its three angles by table and turn (small_rotation.hpp's
 /// sincos_by_table; M and lambda reduced to one turn first), a third of sun_vector's cost: the moving Sun of the
-/// environment at every sample. Its direction is within 2e-13 rad of sun_vector's and its distance within
-/// 2e-15 relative (the reduction by the double nearest 2 pi moves M and lambda by a few 1e-15 rad; test_sun).
+/// environment at every sample. Its direction is within 2e-13 rad of sun_vector's over 1950-2050 and its
+/// distance within 2e-15 relative (test_sun): a few ulps of lambda (~300 rad then, ulp 5.7e-14), flipped by the
+/// ~1e-14 the table and the reduction by the double nearest 2 pi move sin M by; the bound grows with |T| (a
+/// review measured 2.5e-13 rad in 2100-2105, 1e-12 in 2500).
 /// sun_vector stays libm's: the Sun fixed at the epoch (the assignment's) keeps its bits.
 SunVector sun_vector_by_table(const JulianDate& jd_utc);
 /// out[i] = sun_vector_by_table(jd_utc[i]), i < n, bit for bit, each step of the formula for several dates side

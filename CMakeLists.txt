@@ -82,6 +82,11 @@ else()
   # said explicitly for this file, whatever the compiler's default (GCC's in GNU mode, Clang's: contraction on).
   # -fno-math-errno lets a kernel take the square roots of its lanes in one instruction (the same correctly
   # rounded results; only errno, which nothing reads, is not set for a negative argument).
+  # The files compiled with -ffp-contract=off besides igrf.cpp (why each: below).
+  set(SUNSIM_NO_CONTRACT_SOURCES)
+  foreach(f plant_lanes dynamics integrator disturbances gyrostat_general sun sgp4)
+    list(APPEND SUNSIM_NO_CONTRACT_SOURCES ${PROJECT_SOURCE_DIR}/src/${f}.cpp)
+  endforeach()
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
     # and the plant's period in SIMD lanes (plant_lanes.cpp, lanes/avx.cpp) is bit-identical to the scalar
@@ -90,11 +95,7 @@ else()
     # (disturbances.cpp: the disturbance torques' scalar statement in the plant's right-hand side, which must
     # give their Eigen statement's bits; gyrostat_general.cpp: the general right-hand side's, likewise; sun.cpp
     # and sgp4.cpp: the sines by table and turn, src/small_rotation.hpp, the same bits wherever they are inlined)
-    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/plant_lanes.cpp ${PROJECT_SOURCE_DIR}/src/dynamics.cpp
-                                ${PROJECT_SOURCE_DIR}/src/integrator.cpp ${PROJECT_SOURCE_DIR}/src/disturbances.cpp
-                                ${PROJECT_SOURCE_DIR}/src/gyrostat_general.cpp ${PROJECT_SOURCE_DIR}/src/sun.cpp
-                                ${PROJECT_SOURCE_DIR}/src/sgp4.cpp
-                                PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+    set_source_files_properties(${SUNSIM_NO_CONTRACT_SOURCES} PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
   endif()
   # lanes/avx.cpp alone is compiled for AVX (4 lanes in a 256-bit register; no FMA: the scalar code's roundings),
   # and called only where the CPU has it (plant_lanes.cpp asks); it includes no Eigen or other inline code (and
@@ -109,10 +110,7 @@ else()
   # without them, so that no header's code comes in under other flags.
   if(SUNSIM_PCH)
     target_precompile_headers(adcs PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <string> <vector> <sstream>)
-    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp ${PROJECT_SOURCE_DIR}/src/plant_lanes.cpp
-                                ${PROJECT_SOURCE_DIR}/src/dynamics.cpp ${PROJECT_SOURCE_DIR}/src/integrator.cpp
-                                ${PROJECT_SOURCE_DIR}/src/disturbances.cpp ${PROJECT_SOURCE_DIR}/src/gyrostat_general.cpp
-                                ${PROJECT_SOURCE_DIR}/src/sun.cpp ${PROJECT_SOURCE_DIR}/src/sgp4.cpp
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/igrf.cpp ${SUNSIM_NO_CONTRACT_SOURCES}
                                 PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   endif()
   # Position-independent, so that the Python module can link this very library (SUNSIM_PREBUILT_ADCS); without

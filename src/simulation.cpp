@@ -133,8 +133,8 @@ DisturbanceEnvironment disturbance_environment(const EnvironmentSample& e0, cons
 
 /// The output row of control sample t (every output_dt).
 Sample make_sample(const Environment& environment, double t, const EnvironmentSample& env, const Vec4& q,
-                   const Mat3& D_b_i, const double* x, const Vec3& s_b, const Vec3& b_b, const Vec3& tau_applied, const ActuatorCommands& act,
-                   const MetricsSample& m, const SensorReadings& y, const Scenario& sc, bool light) {
+                   const Mat3& D_b_i, const double* x, const Vec3& s_b, const Vec3& b_b, const Vec3& tau_applied,
+                   const ActuatorCommands& act, const MetricsSample& m, const SensorReadings& y, const Scenario& sc, bool light) {
   Sample s;
   s.t = t;
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();

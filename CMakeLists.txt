@@ -49,6 +49,15 @@ endif()
 
 # --- library -----------------------------------------------------------------
 option(SUNSIM_PCH "Precompile the heavy third-party headers (faster builds; no effect on the code)" ON)
+# Unity builds (build time only): the CLI's and the tests' sources compiled in batches of SUNSIM_UNITY_BATCH
+# files, so that the templates they share (nlohmann::json, CLI11, Catch2's macros, Eigen) are instantiated and
+# optimised once per batch instead of once per file (a cold sanitized build of the app: 276 s of compiler time
+# down to about a third). The library's own sources are batched only in the sanitized build (its bits do not
+# depend on it, but the shipped library's inlining stays that of one file at a time; the fuzzing build's -O0
+# gained nothing from it). A file's names at namespace scope must then be its own (no two anonymous-namespace
+# helpers of the same name).
+option(SUNSIM_UNITY "Compile the app's and the tests' sources in batches (faster cold builds)" ON)
+set(SUNSIM_UNITY_BATCH 8 CACHE STRING "Files per unity batch (SUNSIM_UNITY)")
 file(GLOB ADCS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/config/*.cpp
   ${PROJECT_SOURCE_DIR}/src/modes/*.cpp ${PROJECT_SOURCE_DIR}/src/campaign/*.cpp ${PROJECT_SOURCE_DIR}/src/lanes/*.cpp)
 # A Python build may link a normal build's library instead of compiling it again (./test.sh does: the cold suite
@@ -78,6 +87,9 @@ else()
     PRIVATE ${ADCS_LINKED_LIBS}
             $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only: not needed by an installed consumer
   target_compile_options(adcs PRIVATE ${SUNSIM_WARNINGS})
+  if(SUNSIM_UNITY AND SUNSIM_SANITIZE)  # (the files with their own options below are compiled alone)
+    set_target_properties(adcs PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SUNSIM_UNITY_BATCH})
+  endif()
   # The batched IGRF (src/igrf.cpp) is bit-identical to the point-by-point one only if no multiply-add is fused:
   # said explicitly for this file, whatever the compiler's default (GCC's in GNU mode, Clang's: contraction on).
   # -fno-math-errno lets a kernel take the square roots of its lanes in one instruction (the same correctly
@@ -187,6 +199,9 @@ add_dependencies(sunsim sunsim_version)
 target_include_directories(sunsim PRIVATE ${SUNSIM_GENERATED_DIR})
 target_link_libraries(sunsim PRIVATE adcs CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(sunsim PRIVATE ${SUNSIM_WARNINGS})
+if(SUNSIM_UNITY)
+  set_target_properties(sunsim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SUNSIM_UNITY_BATCH})
+endif()
 if(SUNSIM_PCH)
   target_precompile_headers(sunsim PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Dense> <string> <vector>
                             <iostream>)
@@ -210,6 +225,10 @@ if(SUNSIM_BUILD_TESTS)
   target_link_libraries(sunsim_tests PRIVATE adcs Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_include_directories(sunsim_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the config readers, tested directly
   target_compile_options(sunsim_tests PRIVATE ${SUNSIM_WARNINGS})
+  if(SUNSIM_UNITY)  # main.cpp compiles Catch2's implementation (CATCH_CONFIG_MAIN before the include): alone
+    set_target_properties(sunsim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SUNSIM_UNITY_BATCH})
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endif()
   if(SUNSIM_PCH)  # main.cpp compiles Catch2's implementation (CATCH_CONFIG_MAIN before the include): not from the PCH
     target_precompile_headers(sunsim_tests PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp> <Eigen/Dense> <cmath>
                               <string> <vector> <sstream> <fstream>)
@@ -220,13 +239,15 @@ if(SUNSIM_BUILD_TESTS)
     SUNSIM_BINARY="$<TARGET_FILE:sunsim>")
   add_dependencies(sunsim_tests sunsim)
   catch_discover_tests(sunsim_tests EXTRA_ARGS --warn NoTests)  # a name ctest mangles fails, not passes
+  # The three longest tests carry their seconds as COST, so that a first ctest -j (no timings of its own yet, as
+  # in CI) starts them first instead of last, beside the short ones.
   # The installed copy used from a project outside the tree (examples/custom_controller); plain builds only (a
   # sanitized libadcs.a would need the sanitizer runtime on the consumer's link line).
   if(NOT (SUNSIM_SANITIZE OR SUNSIM_FUZZ))
     add_test(NAME install_and_consume
       COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
               ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER} "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>")
-    set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300 LABELS install)
+    set_tests_properties(install_and_consume PROPERTIES TIMEOUT 300 LABELS install COST 45)
   endif()
   # The HTML report in a real browser (web/test/browser.test.mjs): Debian's Chromium, headless, driven by
   # playwright-core from web/'s npm packages. Skipped, saying why, where Chromium or the page's bundle is missing.
@@ -237,7 +258,7 @@ if(SUNSIM_BUILD_TESTS)
       COMMAND ${SUNSIM_NODE} ${PROJECT_SOURCE_DIR}/web/test/browser.test.mjs --sunsim $<TARGET_FILE:sunsim>
               --source ${PROJECT_SOURCE_DIR} --modules ${SUNSIM_WEB_BUILD_DIR}/node_modules
               --chromium ${SUNSIM_CHROMIUM} --artifacts ${PROJECT_BINARY_DIR}/browser-artifacts)
-    set_tests_properties(browser_report PROPERTIES TIMEOUT 300 LABELS browser SKIP_RETURN_CODE 77)
+    set_tests_properties(browser_report PROPERTIES TIMEOUT 300 LABELS browser SKIP_RETURN_CODE 77 COST 25)
   else()
     set(why "Chromium not found (Debian package chromium; scripts/setup.sh installs it)")
     if(NOT SUNSIM_HAVE_WEB)
@@ -249,7 +270,7 @@ if(SUNSIM_BUILD_TESTS)
   # A campaign through a real single-node Slurm cluster started by the test (exit 77: skipped, no Slurm/root).
   add_test(NAME slurm_campaign COMMAND bash ${PROJECT_SOURCE_DIR}/tests/slurm_test.sh $<TARGET_FILE:sunsim>
            ${PROJECT_SOURCE_DIR})
-  set_tests_properties(slurm_campaign PROPERTIES TIMEOUT 180 LABELS slurm SKIP_RETURN_CODE 77)
+  set_tests_properties(slurm_campaign PROPERTIES TIMEOUT 180 LABELS slurm SKIP_RETURN_CODE 77 COST 10)
 endif()
 
 # --- benchmarks ------------------------------------------------------------------

@@ -23,7 +23,7 @@
 using namespace adcs;
 
 namespace {
-const double deg = units::deg;
+using units::deg;
 
 double max_abs(const Mat3& A) { return A.cwiseAbs().maxCoeff(); }
 

@@ -41,13 +41,14 @@
 #include "adcs/statistics.hpp"
 #include "adcs/units.hpp"
 #include "cli_util.hpp"
+#include "source_dir.hpp"
 
 using namespace adcs;
 using namespace testutil;
 using nlohmann::json;
 
 namespace {
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 const std::string data_dir = src + "/data";
 
 using testutil::list_dir;

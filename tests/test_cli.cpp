@@ -11,11 +11,12 @@
 #include <set>
 
 #include "cli_util.hpp"
+#include "source_dir.hpp"
 
 using namespace testutil;
 
 namespace {
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 using testutil::list_dir;
 void remove_dir(const std::string& d) {
   for (const auto& f : list_dir(d)) std::remove((d + "/" + f).c_str());

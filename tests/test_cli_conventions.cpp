@@ -16,11 +16,12 @@
 #include <sstream>
 
 #include "cli_util.hpp"
+#include "source_dir.hpp"
 
 using namespace testutil;
 
 namespace {
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 const std::string cfg4000 = src + "/configs/case4000.json";
 
 /// The output of a shell command (stdout), empty on failure.

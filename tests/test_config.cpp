@@ -17,11 +17,12 @@
 #include "cli_util.hpp"
 #include "adcs/error.hpp"
 #include "adcs/units.hpp"
+#include "source_dir.hpp"
 
 using namespace adcs;
 
 namespace {
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 std::string shipped() {
   std::ifstream in(src + "/configs/case4000.json");
   std::stringstream ss;

@@ -30,12 +30,13 @@
 #include "adcs/error.hpp"
 #include "sim_util.hpp"
 #include "adcs/igrf.hpp"
+#include "source_dir.hpp"
 
 using namespace adcs;
 using namespace simutil;
 
 namespace {
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 
 
 

@@ -31,12 +31,12 @@
 using namespace adcs;
 
 namespace {
-struct Case {
+struct SpinCase {
   BodyParams body;
   HeldInputs u;
 };
 void rhs(double t, const double* x, double* xdot, void* user) {
-  auto* c = static_cast<Case*>(user);
+  auto* c = static_cast<SpinCase*>(user);
   gyrostat_rhs(c->body, c->u, t, x, xdot);
 }
 Mat3 mission_inertia() {
@@ -52,7 +52,7 @@ void initial_state(double* x) {
 }  // namespace
 
 TEST_CASE("torque-free gyrostat conserves inertial momentum and energy over 10 orbits", "[dynamics]") {
-  Case c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
+  SpinCase c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
   double x[10];
   initial_state(x);
   const Vec3 H0 = inertial_momentum(c.body, x);
@@ -76,7 +76,7 @@ TEST_CASE("torque-free gyrostat conserves inertial momentum and energy over 10 o
 }
 
 TEST_CASE("CVODE and RK4 agree on the torque-free gyrostat", "[dynamics][integrator]") {
-  Case c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
+  SpinCase c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
   double xa[10], xb[10];
   initial_state(xa);
   initial_state(xb);
@@ -100,7 +100,7 @@ TEST_CASE("CVODE and RK4 agree on the torque-free gyrostat", "[dynamics][integra
 
 TEST_CASE("a pure spin about a principal axis stays a pure spin", "[dynamics]") {
   Mat3 J = Vec3(310, 360, 530.7).asDiagonal();
-  Case c{BodyParams(J, 0.01911), HeldInputs{}};
+  SpinCase c{BodyParams(J, 0.01911), HeldInputs{}};
   const double wz = 0.024;
   double x[10] = {1, 0, 0, 0, 0, 0, wz, 0, 0, 100.0};  // a wheel spinning along the same axis
   IntegratorSettings s;
@@ -123,7 +123,7 @@ TEST_CASE("a pure spin about a principal axis stays a pure spin", "[dynamics]") 
 TEST_CASE("a wheel torque produces the opposite body torque", "[dynamics]") {
   Mat3 J = Vec3(310, 360, 530.7).asDiagonal();
   const double Jrw = 0.01911;
-  Case c{BodyParams(J, Jrw), HeldInputs{}};
+  SpinCase c{BodyParams(J, Jrw), HeldInputs{}};
   c.u.tau_rw_b = Vec3(0.05, -0.02, 0.01);
   const double x[10] = {1, 0, 0, 0, 0, 0, 0, 10, 20, 30};
   double xd[10];
@@ -137,7 +137,7 @@ TEST_CASE("a wheel torque produces the opposite body torque", "[dynamics]") {
 }
 
 TEST_CASE("a clamped wheel holds its speed and the momentum balance holds", "[dynamics]") {
-  Case c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
+  SpinCase c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
   c.u.tau_rw_b = Vec3(0.05, -0.02, 0.07);
   c.u.m_mtq_b = Vec3(10, -20, 5);
   c.u.b_i = Vec3(2e-5, -1e-5, 3e-5);
@@ -162,7 +162,7 @@ TEST_CASE("a clamped wheel holds its speed and the momentum balance holds", "[dy
 }
 
 TEST_CASE("the attitude part of the right-hand side is the quaternion kinematics", "[dynamics]") {
-  Case c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
+  SpinCase c{BodyParams(mission_inertia(), 0.01911), HeldInputs{}};
   double x[10];
   initial_state(x);
   double xd[10];

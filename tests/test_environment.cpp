@@ -43,12 +43,13 @@
 #include "adcs/sun_erfa.hpp"
 #include "adcs/tle.hpp"
 #include "cli_util.hpp"
+#include "source_dir.hpp"
 
 using namespace adcs;
 using namespace simutil;
 
 namespace {
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 double angle(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 // the stream's sample a (its pending anomalies completed as a run completes them for an output row) against b
 bool same_bits(const Environment& env, EnvironmentSample a, const EnvironmentSample& b) {

@@ -38,11 +38,13 @@
 #include "adcs/igrf.hpp"
 #include "adcs/simulation.hpp"
 #include "cli_util.hpp"
+#include "sim_util.hpp"
+#include "source_dir.hpp"
 
 using namespace testutil;
 
 namespace {
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 const std::string case4000 = src + "/configs/case4000.json";
 
 /// Every entry of a folder but . and .. (dot files included: a leftover probe or temporary must show).
@@ -390,9 +392,7 @@ struct NanController final : adcs::AttitudeController {
     return c;
   }
 };
-struct NullSink final : adcs::SampleSink {
-  void on_sample(const adcs::Sample&) override {}
-};
+using simutil::NullSink;
 }  // namespace
 
 TEST_CASE("outputs: a controller commanding NaN is a numerical failure at its time", "[gate]") {

@@ -33,7 +33,7 @@
 using namespace adcs;
 
 namespace {
-const double deg = units::deg;
+using units::deg;
 double angle_diff(double a, double b) { return std::remainder(a - b, units::two_pi); }
 }  // namespace
 

@@ -17,7 +17,7 @@
 using namespace adcs;
 
 namespace {
-const double deg = units::deg;
+using units::deg;
 ModeParams params() {
   ModeParams p;
   p.enabled = true;

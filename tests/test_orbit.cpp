@@ -51,7 +51,7 @@
 using namespace adcs;
 
 namespace {
-const double deg = units::deg;
+using units::deg;
 const double two_pi = units::two_pi;
 
 KeplerElements assignment_example() {

@@ -24,11 +24,12 @@
 #include <string>
 
 #include "cli_util.hpp"
+#include "source_dir.hpp"
 
 using namespace testutil;
 
 namespace {
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 
 struct CsvDigest {
   std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a 64 offset basis

@@ -21,13 +21,14 @@
 #include <vector>
 
 #include "cli_util.hpp"
+#include "source_dir.hpp"
 
 namespace {
 
 using nlohmann::json;
 using testutil::q;
 using testutil::slurp;
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 
 /// A shell command, stdout and stderr captured.
 testutil::CommandResult shell(const std::string& cmd, const std::string& scratch) {

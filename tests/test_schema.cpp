@@ -38,11 +38,12 @@
 #include "adcs/config.hpp"
 #include "adcs/error.hpp"
 #include "cli_util.hpp"
+#include "source_dir.hpp"
 
 using json = nlohmann::json;
 
 namespace {
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 
 // --- the validator ------------------------------------------------------------------------------------------
 const std::set<std::string> supported = {"$schema",  "$id",        "title",          "description",

@@ -26,12 +26,13 @@
 #include "adcs/sensor_suite.hpp"
 #include "adcs/units.hpp"
 #include "config/sections.hpp"
+#include "source_dir.hpp"
 
 using namespace adcs;
 using nlohmann::json;
 
 namespace {
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 
 /// read_sensors on `section` (the value of "sensors"); the resolved echo in `resolved`.
 SensorSuiteParams read(const json& section, json* resolved = nullptr) {

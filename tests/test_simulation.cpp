@@ -22,12 +22,13 @@
 #include "sim_util.hpp"
 #include "adcs/igrf.hpp"
 #include "adcs/units.hpp"
+#include "source_dir.hpp"
 
 using namespace adcs;
 using namespace simutil;
 
 namespace {
-const std::string src = SUNSIM_SOURCE_DIR;
+using testutil::src;
 
 
 

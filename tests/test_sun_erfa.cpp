@@ -43,17 +43,15 @@
 #include "adcs/sun_erfa.hpp"
 #include "adcs/time.hpp"
 #include "adcs/units.hpp"
+#include "sun_util.hpp"
 
 using namespace adcs;
 
 namespace {
-const double deg = units::deg;
+using units::deg;
 
-JulianDate jd_of(int y, int mo, int d, int h = 0, int mi = 0, double s = 0.0) {
-  return utc_to_jd(UtcCalendar{y, mo, d, h, mi, s});
-}
-
-double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+using testutil::angle_between;
+using testutil::jd_of;
 
 // Passive rotations (x_to = R x_from) about Z and Y.
 Mat3 R3(double a) {

@@ -51,13 +51,13 @@ const std::string good2 = "2 00005  34.2682 348.7242 1859667 331.7664  19.3264 1
 using tleutil::checksum_of;
 using tleutil::fix_checksum;
 
-struct Case {
+struct TleCase {
   std::string l1, l2;
 };
-std::vector<Case> verification_cases() {
+std::vector<TleCase> verification_cases() {
   std::ifstream in(ver_file);
   REQUIRE(in);
-  std::vector<Case> out;
+  std::vector<TleCase> out;
   std::string line, pending;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -133,10 +133,10 @@ TEST_CASE("the ISS element set of Vallado (2013)", "[tle]") {
 }
 
 TEST_CASE("every element line of SGP4-VER.TLE parses, the edited cases failing only their checksums", "[tle]") {
-  const std::vector<Case> cases = verification_cases();
+  const std::vector<TleCase> cases = verification_cases();
   REQUIRE(cases.size() == 33);
   int refused = 0;
-  for (const Case& c : cases) {
+  for (const TleCase& c : cases) {
     INFO(c.l1 << "\n" << c.l2);
     const bool ok1 = checksum_of(c.l1) == c.l1[68] - '0', ok2 = checksum_of(c.l2) == c.l2[68] - '0';
     if (ok1 && ok2) {
@@ -158,8 +158,8 @@ TEST_CASE("every element line of SGP4-VER.TLE parses, the edited cases failing o
 
 TEST_CASE("format_tle(parse_tle(l1, l2)) == (l1, l2) over the verification file", "[tle]") {
   int canonical = 0;
-  for (const Case& raw : verification_cases()) {
-    const Case c{fix_checksum(raw.l1), fix_checksum(raw.l2)};
+  for (const TleCase& raw : verification_cases()) {
+    const TleCase c{fix_checksum(raw.l1), fix_checksum(raw.l2)};
     INFO(c.l1 << "\n" << c.l2);
     const Tle t = parse_tle(c.l1, c.l2);
     const auto f = format_tle(t);

@@ -55,13 +55,13 @@ double crossing_time(const WheelImperfections& p, double Om0, double Om1, double
   }
 }
 
-struct Case {
+struct WheelCase {
   BodyParams body;
   WheelImperfections w;
   HeldInputs u;
 };
 void rhs_general(double t, const double* x, double* xdot, void* user) {
-  auto* c = static_cast<Case*>(user);
+  auto* c = static_cast<WheelCase*>(user);
   gyrostat_rhs_general(c->body, c->w, c->u, t, x, xdot);
 }
 Mat3 mission_inertia() {
@@ -123,7 +123,7 @@ TEST_CASE("a free wheel spins down in the closed-form time (pure Coulomb)", "[wh
 TEST_CASE("the spin-down through the generalised gyrostat with the body held matches the wheel alone",
           "[wheel_model][dynamics]") {
   // A body 1e9 times the mission's: it barely moves, so each wheel spins down as if alone. The plant's RK4 at 0.1 s.
-  Case c{BodyParams(1e9 * Mat3::Identity(), J_rw), WheelImperfections{}, HeldInputs{}};
+  WheelCase c{BodyParams(1e9 * Mat3::Identity(), J_rw), WheelImperfections{}, HeldInputs{}};
   c.w.coulomb = 2e-3;
   c.w.viscous = 1e-5;
   double x[10] = {1, 0, 0, 0, 0, 0, 0, 400, -200, 0};
@@ -275,7 +275,7 @@ TEST_CASE("misaligned axes are unit vectors at the angle asked", "[wheel_model]"
 }
 
 TEST_CASE("with A = I and no friction the general right-hand side equals gyrostat_rhs", "[wheel_model][dynamics]") {
-  Case c{BodyParams(mission_inertia(), J_rw), WheelImperfections{}, HeldInputs{}};
+  WheelCase c{BodyParams(mission_inertia(), J_rw), WheelImperfections{}, HeldInputs{}};
   c.u.tau_rw_b = Vec3(0.05, -0.02, 0.07);
   c.u.m_mtq_b = Vec3(10, -20, 5);
   c.u.b_i = Vec3(2e-5, -1e-5, 3e-5);
@@ -301,7 +301,7 @@ TEST_CASE("with A = I and no friction the general right-hand side equals gyrosta
 
 TEST_CASE("torque-free with misaligned axes, motors off: inertial momentum and energy are conserved",
           "[wheel_model][dynamics]") {
-  Case c{BodyParams(mission_inertia(), J_rw), WheelImperfections{}, HeldInputs{}};
+  WheelCase c{BodyParams(mission_inertia(), J_rw), WheelImperfections{}, HeldInputs{}};
   c.w.axes = misaligned();
   REQUIRE_NOTHROW(check_general_inertia(c.body, c.w.axes));
   double x[10];
@@ -327,7 +327,7 @@ TEST_CASE("torque-free with misaligned axes, motors off: inertial momentum and e
 }
 
 TEST_CASE("with friction the energy decays and the inertial momentum is still conserved", "[wheel_model][dynamics]") {
-  Case c{BodyParams(mission_inertia(), J_rw), WheelImperfections{}, HeldInputs{}};
+  WheelCase c{BodyParams(mission_inertia(), J_rw), WheelImperfections{}, HeldInputs{}};
   c.w.axes = misaligned();
   c.w.coulomb = 2e-3;
   c.w.viscous = 1e-5;
@@ -359,7 +359,7 @@ TEST_CASE("with friction the energy decays and the inertial momentum is still co
 }
 
 TEST_CASE("a clamped misaligned wheel holds its speed and the momentum balance holds", "[wheel_model][dynamics]") {
-  Case c{BodyParams(mission_inertia(), J_rw), WheelImperfections{}, HeldInputs{}};
+  WheelCase c{BodyParams(mission_inertia(), J_rw), WheelImperfections{}, HeldInputs{}};
   c.w.axes = misaligned();
   c.w.coulomb = 2e-3;
   c.w.viscous = 1e-5;

@@ -26,15 +26,6 @@
 namespace sunsim {
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;
-extern "C" void on_campaign_signal(int sig) {
-  if (g_stop) {  // a second signal: the default way
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
-  }
-  g_stop = sig;
-}
-
 struct CampaignOpts {
   std::string config, output_dir, shard;
   CLI::Option* output_dir_opt = nullptr;
@@ -68,7 +59,7 @@ std::string quote(const std::string& s) {  // for sh: '...' with ' as '\''
   return q + "'";
 }
 
-struct Progress {
+struct CampaignProgress {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   const adcs::Campaign* c = nullptr;
   std::FILE* journal = nullptr;
@@ -80,7 +71,7 @@ struct Progress {
 };
 
 void on_case(adcs::CaseResult&& r, void* user) {
-  auto* p = static_cast<Progress*>(user);
+  auto* p = static_cast<CampaignProgress*>(user);
   const std::string line = adcs::journal_line(r);
   if (std::fwrite(line.data(), 1, line.size(), p->journal) != line.size() || std::fflush(p->journal) != 0)
     throw adcs::IoError("journal \"" + p->journal_path + "\" cannot be written");
@@ -266,7 +257,7 @@ void execute(CampaignOpts o, Context& ctx) {
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> jclose(jf, std::fclose);
 
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  Progress p;
+  CampaignProgress p;
   p.c = &c;
   p.journal = jf;
   p.journal_path = jpath;
@@ -278,8 +269,7 @@ void execute(CampaignOpts o, Context& ctx) {
   if (!ctx.quiet && !results.empty())
     std::fprintf(stderr, "%s: resuming: %zu cases done before, %zu to run\n", c.name.c_str(), results.size(),
                  todo.size());
-  std::signal(SIGINT, on_campaign_signal);
-  std::signal(SIGTERM, on_campaign_signal);
+  catch_stop_signals();
   adcs::RunOptions ropt;
   ropt.stop = &g_stop;
   ropt.environment_ahead = o.environment_thread;

@@ -5,7 +5,6 @@
 // and lines starting with '#' are skipped. Output (stdout): one line `x y z f` per case, 17 significant digits,
 // nT (nT/yr with --sv). Errors: a malformed line -> DataError (exit 4), a value out of range -> ConfigError
 // (exit 3), both naming the stdin line. Dates after the table's SV interval print one warning on stderr.
-#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -27,12 +26,6 @@ struct IgrfOptions {
   std::string model;   // igrf13 | igrf14
   bool sv = false;
 };
-
-void append_17g(std::string& out, double v) {
-  char buf[40];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
-  out.append(buf, res.ptr);
-}
 
 void run_igrf(const IgrfOptions& opt, const Context& ctx) {
   const std::string path = !opt.coeffs.empty() ? opt.coeffs

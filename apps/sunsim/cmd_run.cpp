@@ -27,17 +27,6 @@
 namespace sunsim {
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;  // the signal number of a SIGINT/SIGTERM; the run loop polls it
-// The first signal asks the run to stop cleanly (temporaries removed, exit 128 + signal); a second one, if the
-// run does not react (a long integrator step), kills the process the default way.
-extern "C" void on_signal(int sig) {
-  if (g_stop) {
-    std::signal(sig, SIG_DFL);
-    std::raise(sig);
-  }
-  g_stop = sig;
-}
-
 struct RunOpts {
   std::string config;
   std::string output_dir;
@@ -187,8 +176,7 @@ void execute(const RunOpts& o, Context& ctx) {
   const adcs::IgrfModel igrf = adcs::IgrfModel::load(rc.igrf_coeffs);
   const std::string warning = adcs::check_run_dates(rc, igrf, o.config);
   if (!warning.empty() && !ctx.quiet) std::cerr << "sunsim: warning: " << warning << "\n";
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  catch_stop_signals();
   const bool created = ensure_output_dir(rc.output_dir);
   try {
     check_free_space(rc.output_dir, sc);

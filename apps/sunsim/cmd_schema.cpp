@@ -20,7 +20,7 @@ namespace sunsim {
 extern const char* const run_config_schema_json;  // generated from schema/run-config.schema.json
 
 namespace {
-using json = nlohmann::ordered_json;  // keeps the schema's key order
+using ojson = nlohmann::ordered_json;  // keeps the schema's key order
 
 struct SchemaOptions {
   bool markdown = false;
@@ -43,7 +43,7 @@ std::string cell(std::string s) {
   return out;
 }
 
-std::string value_text(const json& v) {
+std::string value_text(const ojson& v) {
   if (v.is_array()) {
     std::string s = "[";
     for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + value_text(v[i]);
@@ -52,14 +52,14 @@ std::string value_text(const json& v) {
   return v.dump();
 }
 
-std::string type_text(const json& s) {
+std::string type_text(const ojson& s) {
   const std::string t = s.value("type", "");
   if (t != "array") return t;
-  const std::string n = s.contains("minItems") && s["minItems"] == s.value("maxItems", json()) ? s["minItems"].dump() : "";
+  const std::string n = s.contains("minItems") && s["minItems"] == s.value("maxItems", ojson()) ? s["minItems"].dump() : "";
   return (s.contains("items") ? type_text(s["items"]) : std::string("any")) + "[" + n + "]";
 }
 
-std::string range_text(const json& s) {
+std::string range_text(const ojson& s) {
   if (s.contains("enum")) {
     std::string out;
     for (const auto& e : s["enum"]) out += (out.empty() ? "" : ", ") + ("`" + e.dump() + "`");
@@ -84,37 +84,37 @@ std::string range_text(const json& s) {
 }
 
 /// The model an alternative of a oneOf stands for (its properties.model.enum[0]), or "".
-std::string alternative_model(const json& alt) {
+std::string alternative_model(const ojson& alt) {
   if (!alt.contains("properties") || !alt["properties"].contains("model")) return "";
-  return alt["properties"]["model"].value("enum", json::array({""}))[0].get<std::string>();
+  return alt["properties"]["model"].value("enum", ojson::array({""}))[0].get<std::string>();
 }
 
 /// "required", "required: exactly one of `a` or `b`", with "(when <prefix>model is `m`)" when the alternatives
 /// that name `key` stand for one model: the Default cell of a key that a oneOf requires.
-std::string one_of_text(const json& obj, const std::string& key, const std::string& prefix) {
+std::string one_of_text(const ojson& obj, const std::string& key, const std::string& prefix) {
   std::string model;
-  std::vector<const json*> same;  // the alternatives of key's model
+  std::vector<const ojson*> same;  // the alternatives of key's model
   for (const auto& alt : obj["oneOf"]) {
-    const auto& req = alt.value("required", json::array());
+    const auto& req = alt.value("required", ojson::array());
     if (std::find(req.begin(), req.end(), key) != req.end()) model = alternative_model(alt);
   }
   for (const auto& alt : obj["oneOf"])
     if (alternative_model(alt) == model) same.push_back(&alt);
   // keys in every alternative of the model are plainly required; the others are alternatives of each other
-  auto in = [](const json& alt, const std::string& k) {
-    const auto& req = alt.value("required", json::array());
+  auto in = [](const ojson& alt, const std::string& k) {
+    const auto& req = alt.value("required", ojson::array());
     return std::find(req.begin(), req.end(), k) != req.end();
   };
   bool in_all = true;
-  for (const json* a : same) in_all &= in(*a, key);
+  for (const ojson* a : same) in_all &= in(*a, key);
   std::string text = "required";
   if (!in_all) {
     std::string alts;
-    for (const json* a : same)
-      for (const auto& r : a->value("required", json::array())) {
+    for (const ojson* a : same)
+      for (const auto& r : a->value("required", ojson::array())) {
         const std::string k = r.get<std::string>();
         bool everywhere = true;
-        for (const json* b : same) everywhere &= in(*b, k);
+        for (const ojson* b : same) everywhere &= in(*b, k);
         const std::string item = "`" + k + "`";
         if (!everywhere && alts.find(item) == std::string::npos) alts += (alts.empty() ? "" : " or ") + item;
       }
@@ -124,11 +124,11 @@ std::string one_of_text(const json& obj, const std::string& key, const std::stri
   return text;
 }
 
-void rows(const json& obj, const std::string& prefix, std::ostringstream& md) {
+void rows(const ojson& obj, const std::string& prefix, std::ostringstream& md) {
   std::vector<std::string> required, one_of;
-  for (const auto& r : obj.value("required", json::array())) required.push_back(r);
-  for (const auto& alt : obj.value("oneOf", json::array()))
-    for (const auto& r : alt.value("required", json::array())) one_of.push_back(r);
+  for (const auto& r : obj.value("required", ojson::array())) required.push_back(r);
+  for (const auto& alt : obj.value("oneOf", ojson::array()))
+    for (const auto& r : alt.value("required", ojson::array())) one_of.push_back(r);
   auto listed = [](const std::vector<std::string>& v, const std::string& k) {
     return std::find(v.begin(), v.end(), k) != v.end();
   };
@@ -156,7 +156,7 @@ void rows(const json& obj, const std::string& prefix, std::ostringstream& md) {
   }
 }
 
-std::string markdown(const json& schema) {
+std::string markdown(const ojson& schema) {
   std::ostringstream md;
   md << "<!-- Generated by `sunsim schema --markdown` from schema/run-config.schema.json: edit the schema, then run\n"
         "     `sunsim schema --markdown > docs/config-reference.md` (a test checks that they agree). -->\n"
@@ -173,10 +173,10 @@ void run(const SchemaOptions& o) {
   if (!o.markdown) {
     std::cout << run_config_schema_json;
   } else {
-    json schema;
+    ojson schema;
     try {
-      schema = json::parse(run_config_schema_json);
-    } catch (const json::exception& e) {
+      schema = ojson::parse(run_config_schema_json);
+    } catch (const ojson::exception& e) {
       throw adcs::DataError(std::string("the compiled-in config schema is not valid JSON: ") + e.what());
     }
     std::cout << markdown(schema);

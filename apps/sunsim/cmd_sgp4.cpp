@@ -27,12 +27,6 @@
 namespace sunsim {
 namespace {
 
-void append_17g(std::string& out, double v) {
-  char buf[40];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
-  out.append(buf, res.ptr);
-}
-
 std::string g4(double v) {
   char buf[40];
   const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 4);

@@ -1,8 +1,6 @@
 // cmd_sun.cpp — `sunsim sun --utc T [--model almanac|erfa]`: the Sun's unit vector in the inertial frame and its
 // distance at a UTC instant (adcs::sun_vector, the Astronomical Almanac low-precision formula, by default; or
 // adcs::sun_vector_erfa, the geometric Sun from the IAU SOFA routines). Argument handling only.
-#include <array>
-#include <charconv>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -14,16 +12,6 @@
 #include "commands.hpp"
 
 namespace sunsim {
-namespace {
-
-// 17 significant digits: enough to round-trip a double.
-std::string g17(double x) {
-  std::array<char, 40> buf{};
-  const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), x, std::chars_format::general, 17);
-  return std::string(buf.data(), res.ptr);
-}
-
-}  // namespace
 
 void add_sun_command(CLI::App& app, Context& ctx) {
   CLI::App* cmd = app.add_subcommand(

@@ -3,6 +3,7 @@
 // which main.cpp turns into one line on stderr and an exit code (see exit codes below).
 #pragma once
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,15 @@ void add_schema_command(CLI::App& app, Context& ctx);
 void add_sgp4_command(CLI::App& app, Context& ctx);
 void add_tle_command(CLI::App& app, Context& ctx);
 void add_campaign_command(CLI::App& app, Context& ctx);
+
+/// The signal number of a SIGINT/SIGTERM (0: none yet), polled by the loops of `run` and `campaign`.
+extern volatile std::sig_atomic_t g_stop;
+/// Installs the handler of SIGINT and SIGTERM: the first sets g_stop, a second one kills the process the default
+/// way (common.cpp).
+void catch_stop_signals();
+/// 17 significant digits (std::to_chars, general): enough to round-trip a double.
+void append_17g(std::string& out, double v);
+std::string g17(double v);
 
 /// The folder of the coefficient tables and why it was chosen (the search order is in paths.cpp).
 struct DataDir {

@@ -114,9 +114,15 @@ void gyrostat_rhs_plain(const BodyParams& p, const HeldInputs& u, double t, cons
   xdot[4] = ax;
   xdot[5] = ay;
   xdot[6] = az;
-  xdot[7] = (mask & 1) ? 0.0 : fx / p.J_rw - ax;
-  xdot[8] = (mask & 2) ? 0.0 : fy / p.J_rw - ay;
-  xdot[9] = (mask & 4) ? 0.0 : fz / p.J_rw - az;
+  if (u.wheel_accel_valid) {
+    xdot[7] = (mask & 1) ? 0.0 : u.wheel_accel[0] - ax;
+    xdot[8] = (mask & 2) ? 0.0 : u.wheel_accel[1] - ay;
+    xdot[9] = (mask & 4) ? 0.0 : u.wheel_accel[2] - az;
+  } else {
+    xdot[7] = (mask & 1) ? 0.0 : fx / p.J_rw - ax;
+    xdot[8] = (mask & 2) ? 0.0 : fy / p.J_rw - ay;
+    xdot[9] = (mask & 4) ? 0.0 : fz / p.J_rw - az;
+  }
 }
 }  // namespace
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "adcs/units.hpp"
 
@@ -69,7 +70,13 @@ void RunMetrics::add(const MetricsSample& s) {
         hist_n_ = 0;
         hist_dirty_ = false;
       }
-      ++hist_[static_cast<std::size_t>(hist_bin(err))];
+      std::uint64_t bits;
+      std::memcpy(&bits, &err, sizeof bits);
+      if (hist_last_bin_ < 0 || bits != hist_last_bits_) {
+        hist_last_bits_ = bits;
+        hist_last_bin_ = hist_bin(err);
+      }
+      ++hist_[static_cast<std::size_t>(hist_last_bin_)];
       ++hist_n_;
     }
     track_below(sunlit_below_1_, err, deg1, t);

@@ -79,6 +79,8 @@ void Plant::hold(double t, const double* x, const HeldInputs& u, const Vec3& b_i
     m_.u.dist = nullptr;
     m_.u.J_b = u.J_b;
   }
+  for (int k = 0; k < 3; ++k) m_.u.wheel_accel[k] = u.tau_rw_b[k] / m_.body.J_rw;  // (the right-hand side's fx / J_rw)
+  m_.u.wheel_accel_valid = true;
   m_.u.t0 = t;
   b_i_next_ = b_i_next;
   m_.u.clamp_mask = clamp_pattern(t, x);

@@ -281,6 +281,12 @@ struct RunLoop::State {
     Vec4 q;                  // the state's quaternion, renormalised
     Mat3 D_b_i;
     Vec3 s_b;  // the true Sun direction in the body
+    // The last sample's inputs of q, D_b_i and s_b, which are pure functions of them: a held attitude repeats the
+    // state's quaternion bit for bit for many samples in a row (its rates' increments round away), and then
+    // renormalising it, its DCM and (with the same s_i) the Sun in the body give the last sample's bits again.
+    bool have_last = false, same_q = false;
+    double last_x_q[4];  // the state's quaternion before renormalising
+    double last_s_i[3];
   } sensed;
 };
 
@@ -320,17 +326,27 @@ void RunLoop::sense() {
   r.env_stream.prefetch(k + prefetch_ahead);
   // 2. the true attitude: the quaternion renormalised (attitude(): its DCM; sun(): the true Sun direction, which
   // the sensors may see less of)
-  p.q = renormalise(x, t, r.metrics);
+  p.same_q = p.have_last && std::memcmp(p.last_x_q, x, sizeof p.last_x_q) == 0;
+  if (p.same_q) {  // renormalise() would give p.q again (its norm check passed on these bits)
+    for (int j = 0; j < 4; ++j) x[j] = p.q[j];
+  } else {
+    std::memcpy(p.last_x_q, x, sizeof p.last_x_q);
+    p.q = renormalise(x, t, r.metrics);
+  }
 }
 
 void RunLoop::attitude() {
   State::Sensed& p = s_->sensed;
-  p.D_b_i = dcm_from_quat(quat_from_wxyz(p.q));
+  if (!p.same_q) p.D_b_i = dcm_from_quat(quat_from_wxyz(p.q));
 }
 
 void RunLoop::sun() {
   State::Sensed& p = s_->sensed;
-  p.s_b = (p.D_b_i * p.env->s_i).normalized();
+  const Vec3& s_i = p.env->s_i;
+  if (p.same_q && std::memcmp(p.last_s_i, s_i.data(), sizeof p.last_s_i) == 0) return;  // p.s_b holds
+  std::memcpy(p.last_s_i, s_i.data(), sizeof p.last_s_i);
+  p.s_b = (p.D_b_i * s_i).normalized();
+  p.have_last = true;
 }
 
 bool RunLoop::act() {

@@ -231,7 +231,8 @@ DisturbanceParams every_disturbance(bool tilted) {
 
 /// gyrostat_rhs against gyrostat_rhs_eigen over `bodies` random inertias of 1000 random states and inputs each,
 /// every clamp pattern (with `dist`, every disturbance torque's environment random too): the states whose
-/// right-hand sides differ in at least one bit, of `states`.
+/// right-hand sides differ in at least one bit, of `states`. gyrostat_rhs is taken twice, the second time with
+/// the wheels' accelerations held as Plant::hold divides them (wheel_accel_valid); both must give the bits.
 long rhs_differing(std::uint64_t seed, int bodies, const DisturbanceTerms* dist, long& states) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01(0.0, 1.0);
@@ -245,11 +246,15 @@ long rhs_differing(std::uint64_t seed, int bodies, const DisturbanceTerms* dist,
       double x[10];
       random_inputs(rng, n01, i, dist, J, u, x);
       const double t = u.t0 + 0.1 * std::fabs(n01(rng));
-      double fast[10], ref[10];
+      double fast[10], held[10], ref[10];
       gyrostat_rhs(p, u, t, x, fast);
+      HeldInputs uh = u;
+      for (int k = 0; k < 3; ++k) uh.wheel_accel[k] = u.tau_rw_b[k] / p.J_rw;
+      uh.wheel_accel_valid = true;
+      gyrostat_rhs(p, uh, t, x, held);
       gyrostat_rhs_eigen(p, u, t, x, ref);
       ++states;
-      if (std::memcmp(fast, ref, sizeof fast) != 0) ++differing;
+      if (std::memcmp(fast, ref, sizeof fast) != 0 || std::memcmp(held, ref, sizeof held) != 0) ++differing;
     }
   }
   return differing;

@@ -6,6 +6,7 @@
 //   "For good" = from that sample to the end of the run. A sample is "sunlit" when the shadow function is 1.
 //   -1 marks a metric that never happened (an acquisition never reached, a time beyond the run).
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "adcs/types.hpp"
@@ -105,6 +106,10 @@ class RunMetrics {
   // percentiles of the sunlit error from the last sunlit sample at or above 1 deg on: log-spaced bins
   std::vector<long> hist_;
   long hist_n_ = 0;
+  // The last error binned and its bin: a held attitude repeats the error's bits for many samples in a row, and
+  // the bin is a pure function of them (its log10 is the dearest part of add()).
+  std::uint64_t hist_last_bits_ = 0;
+  int hist_last_bin_ = -1;  // -1: none yet
   bool hist_dirty_ = false;
   // re-acquisition after an exit from shadow
   double reacq_from_ = -1;  // s, the exit being timed (-1: none)

@@ -133,7 +133,9 @@ void disturbance_torque_parts(const DisturbanceTerms& terms, const Mat3& J_b, co
       }
     }
   }
-  if (p.srp) {  // srp_load(faces, D_b_i s_i, pressure).torque_b
+  // srp_load(faces, D_b_i s_i, pressure).torque_b; in the umbra (no pressure) every face's force is a zero, and
+  // adding the zeros' cross products leaves srp at +0, the value it starts with: the loop is skipped
+  if (p.srp && e.pressure != 0) {
     double s_b[3];
     rotate(c, e.s_i.data(), s_b);
     for (const DisturbanceTerms::FaceTerms& f : terms.faces) {

@@ -49,15 +49,18 @@ endif()
 
 # --- library -----------------------------------------------------------------
 option(SUNSIM_PCH "Precompile the heavy third-party headers (faster builds; no effect on the code)" ON)
-# Unity builds (build time only): the CLI's and the tests' sources compiled in batches of SUNSIM_UNITY_BATCH
-# files, so that the templates they share (nlohmann::json, CLI11, Catch2's macros, Eigen) are instantiated and
-# optimised once per batch instead of once per file (a cold sanitized build of the app: 276 s of compiler time
-# down to about a third). The library's own sources are batched only in the sanitized build (its bits do not
-# depend on it, but the shipped library's inlining stays that of one file at a time; the fuzzing build's -O0
-# gained nothing from it). A file's names at namespace scope must then be its own (no two anonymous-namespace
-# helpers of the same name).
-option(SUNSIM_UNITY "Compile the app's and the tests' sources in batches (faster cold builds)" ON)
-set(SUNSIM_UNITY_BATCH 8 CACHE STRING "Files per unity batch (SUNSIM_UNITY)")
+# Unity builds (build time only), in the sanitized build (SUNSIM_SANITIZE, ./test.sh's second pass): the
+# library's, the CLI's and the tests' sources compiled in batches of 8 files (in name order), so that the
+# templates they share (nlohmann::json, CLI11, Catch2's macros, Eigen) are instantiated and optimised once a
+# batch instead of once a file (a cold sanitized build: 1012 s of compiler time down to 545 s). The normal build
+# compiles each file alone, so that each stays self-contained and the shipped library's inlining is that of one
+# file at a time; the files with their own compile options are always compiled alone (CMake leaves them out of
+# the batches). A batch is one translation unit: two files' anonymous-namespace helpers of the same name in one
+# batch are a compile error there (a redefinition or an ambiguous call), so such names are shared (tests/*_util.hpp)
+# or renamed; some still repeat in files that the batches keep apart today (a test file added or removed may
+# bring two together: rename one). The fuzzing build's -O0 gained nothing from it.
+option(SUNSIM_UNITY "Compile the sources in unity batches in the sanitized build (faster cold builds)" ON)
+set(SUNSIM_UNITY_BATCH 8)
 file(GLOB ADCS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/config/*.cpp
   ${PROJECT_SOURCE_DIR}/src/modes/*.cpp ${PROJECT_SOURCE_DIR}/src/campaign/*.cpp ${PROJECT_SOURCE_DIR}/src/lanes/*.cpp)
 # A Python build may link a normal build's library instead of compiling it again (./test.sh does: the cold suite
@@ -87,7 +90,7 @@ else()
     PRIVATE ${ADCS_LINKED_LIBS}
             $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only: not needed by an installed consumer
   target_compile_options(adcs PRIVATE ${SUNSIM_WARNINGS})
-  if(SUNSIM_UNITY AND SUNSIM_SANITIZE)  # (the files with their own options below are compiled alone)
+  if(SUNSIM_UNITY AND SUNSIM_SANITIZE)
     set_target_properties(adcs PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SUNSIM_UNITY_BATCH})
   endif()
   # The batched IGRF (src/igrf.cpp) is bit-identical to the point-by-point one only if no multiply-add is fused:
@@ -199,7 +202,7 @@ add_dependencies(sunsim sunsim_version)
 target_include_directories(sunsim PRIVATE ${SUNSIM_GENERATED_DIR})
 target_link_libraries(sunsim PRIVATE adcs CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(sunsim PRIVATE ${SUNSIM_WARNINGS})
-if(SUNSIM_UNITY)
+if(SUNSIM_UNITY AND SUNSIM_SANITIZE)
   set_target_properties(sunsim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SUNSIM_UNITY_BATCH})
 endif()
 if(SUNSIM_PCH)
@@ -225,7 +228,7 @@ if(SUNSIM_BUILD_TESTS)
   target_link_libraries(sunsim_tests PRIVATE adcs Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_include_directories(sunsim_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)  # the config readers, tested directly
   target_compile_options(sunsim_tests PRIVATE ${SUNSIM_WARNINGS})
-  if(SUNSIM_UNITY)  # main.cpp compiles Catch2's implementation (CATCH_CONFIG_MAIN before the include): alone
+  if(SUNSIM_UNITY AND SUNSIM_SANITIZE)  # main.cpp compiles Catch2's implementation (CATCH_CONFIG_MAIN first): alone
     set_target_properties(sunsim_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SUNSIM_UNITY_BATCH})
     set_source_files_properties(${PROJECT_SOURCE_DIR}/tests/main.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   endif()

@@ -27,6 +27,7 @@
 #include "adcs/gyrostat_general.hpp"
 #include "adcs/wheel_model.hpp"
 #include "adcs/integrator.hpp"
+#include "body_util.hpp"
 
 using namespace adcs;
 
@@ -39,16 +40,8 @@ void rhs(double t, const double* x, double* xdot, void* user) {
   auto* c = static_cast<SpinCase*>(user);
   gyrostat_rhs(c->body, c->u, t, x, xdot);
 }
-Mat3 mission_inertia() {
-  Mat3 J;
-  J << 310.0, 1.11, 1.01, 1.11, 360.0, -0.35, 1.01, -0.35, 530.7;  // the assignment's table
-  return J;
-}
-void initial_state(double* x) {
-  const Vec4 q = quat_to_wxyz(quat_from_euler_zyx({0.3, -0.2, 1.1}));
-  const double s[10] = {q[0], q[1], q[2], q[3], 0.01, -0.02, 0.024, 150.0, -80.0, 300.0};
-  for (int i = 0; i < 10; ++i) x[i] = s[i];
-}
+using testutil::mission_inertia;
+using testutil::initial_state;
 }  // namespace
 
 TEST_CASE("torque-free gyrostat conserves inertial momentum and energy over 10 orbits", "[dynamics]") {

@@ -26,15 +26,12 @@
 #include "adcs/error.hpp"
 #include "adcs/gravity_gradient.hpp"
 #include "adcs/units.hpp"
+#include "body_util.hpp"
 
 using namespace adcs;
 
 namespace {
-Mat3 mission_inertia() {
-  Mat3 J;
-  J << 310.0, 1.11, 1.01, 1.11, 360.0, -0.35, 1.01, -0.35, 530.7;  // [A]
-  return J;
-}
+using testutil::mission_inertia;
 constexpr double r_orbit = 7130e3;  // m [A]
 
 Mat3 skew(const Vec3& w) {

@@ -30,6 +30,7 @@
 #include "adcs/integrator.hpp"
 #include "adcs/units.hpp"
 #include "adcs/wheel_model.hpp"
+#include "body_util.hpp"
 
 using namespace adcs;
 
@@ -64,16 +65,8 @@ void rhs_general(double t, const double* x, double* xdot, void* user) {
   auto* c = static_cast<WheelCase*>(user);
   gyrostat_rhs_general(c->body, c->w, c->u, t, x, xdot);
 }
-Mat3 mission_inertia() {
-  Mat3 J;
-  J << 310.0, 1.11, 1.01, 1.11, 360.0, -0.35, 1.01, -0.35, 530.7;  // the assignment's table
-  return J;
-}
-void initial_state(double* x) {
-  const Vec4 q = quat_to_wxyz(quat_from_euler_zyx({0.3, -0.2, 1.1}));
-  const double s[10] = {q[0], q[1], q[2], q[3], 0.01, -0.02, 0.024, 150.0, -80.0, 300.0};
-  for (int i = 0; i < 10; ++i) x[i] = s[i];
-}
+using testutil::mission_inertia;
+using testutil::initial_state;
 Mat3 misaligned() {  // 0.5, 1 and 2 deg about mixed axes: larger than real, to make the effect visible
   Mat3 phi;
   phi << 0.0, 0.5, -0.3, 1.0, 0.0, 0.4, -2.0, 0.7, 0.0;

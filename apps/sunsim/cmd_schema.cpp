@@ -37,7 +37,7 @@ std::string take_trailing(std::string& text, const std::string& tag) {
   return body;
 }
 
-std::string cell(std::string s) {
+std::string table_cell(std::string s) {  // a markdown table cell: | escaped
   std::string out;
   for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
   return out;
@@ -148,8 +148,8 @@ void rows(const ojson& obj, const std::string& prefix, std::ostringstream& md) {
     } else {
       dflt = default_note.empty() ? "none (optional)" : default_note;
     }
-    md << "| `" << path << "` | " << cell(type_text(s)) << " | " << cell(unit == "1" ? "—" : unit) << " | "
-       << cell(dflt) << " | " << cell(range_text(s)) << " | " << cell(meaning) << " |\n";
+    md << "| `" << path << "` | " << table_cell(type_text(s)) << " | " << table_cell(unit == "1" ? "—" : unit)
+       << " | " << table_cell(dflt) << " | " << table_cell(range_text(s)) << " | " << table_cell(meaning) << " |\n";
     if (s.value("type", "") == "object" && s.contains("properties")) rows(s, path + ".", md);
     if (s.value("type", "") == "array" && s.contains("items") && s["items"].contains("properties"))
       rows(s["items"], path + "[].", md);  // an array of objects: the keys of each element

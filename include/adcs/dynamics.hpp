@@ -59,7 +59,8 @@ struct HeldInputs {
   double dist0[3] = {0, 0, 0};
   // tau_rw_b[k] / J_rw, the rotors' acceleration by their motors, as the right-hand side divides it, when
   // wheel_accel_valid: Plant::hold divides once a period what each of RK4's stages would (the same division of
-  // the same numbers, the same bits). Whoever sets tau_rw_b otherwise leaves it false.
+  // the same numbers, the same bits). Whoever sets tau_rw_b otherwise leaves it false; a copy of
+  // Plant::inputs() carries it set: clear it (or divide again) before changing tau_rw_b.
   bool wheel_accel_valid = false;
   double wheel_accel[3] = {0, 0, 0};  // rad/s^2
   Vec3 b_i_at(double t) const { return b_i + (t - t0) * b_i_rate; }

@@ -52,7 +52,7 @@ option(SUNSIM_PCH "Precompile the heavy third-party headers (faster builds; no e
 # Unity builds (build time only), in the sanitized build (SUNSIM_SANITIZE, ./test.sh's second pass): the
 # library's, the CLI's and the tests' sources compiled in batches of 8 files (in name order), so that the
 # templates they share (nlohmann::json, CLI11, Catch2's macros, Eigen) are instantiated and optimised once a
-# batch instead of once a file (a cold sanitized build: 1012 s of compiler time down to 545 s). The normal build
+# batch instead of once a file (./test.sh's sanitized build from a fresh clone: 531 s -> 327 s). The normal build
 # compiles each file alone, so that each stays self-contained and the shipped library's inlining is that of one
 # file at a time; the files with their own compile options are always compiled alone (CMake leaves them out of
 # the batches). A batch is one translation unit: two files' anonymous-namespace helpers of the same name in one

@@ -630,16 +630,23 @@ void IgrfModel::batch_avx512(std::size_t count, const Points& p, Vec3* b_n_nT) c
 //   * the Legendre recurrence of row n is linear per order m and independent across m, so it is computed four
 //     orders at a time (P~_n^m for m = 1 .. n in a square layout, column m - 1; P_n^0 and the diagonal P~_n^n,
 //     which have recurrences of their own, are computed apart and the diagonal put in its lane);
-//   * the terms of the sums (g, h products) are computed two orders at a time, (g_m, h_m, g_m+1, h_m+1), and
-//     added to the (g, h) pair accumulators one order after the other, m = 1 .. n, as the reference adds them.
+//   * the terms of the sums (g, h products) are computed G = W / 2 orders at a time, (g_m, h_m, g_m+1, ...),
+//     and added to the (g, h) pair accumulators one order after the other, m = 1 .. n, as the reference adds
+//     them: for G rows at a time (rows G b + 1 .. G b + G, which have the same number of groups of orders), the
+//     rows' terms of a group are transposed so that one vector holds the G rows' pairs of one order, and one
+//     addition adds that order's term to all G rows' accumulators (then the zeros of the orders beyond a row);
+//     the rows' closing operations (x, z of the row, its powers of a/r) are done in G lanes as well, and their
+//     contributions added to x, y, z row after row. The rows after the last whole block (row 13) add each
+//     order's pair alone.
 // The recurrence's lanes beyond the row (m >= n) have zero factors, so they hold zeros; a lane that the
 // reference fills from another slot times a zero factor (rec_b = 0 for m = n - 1) may hold a zero of the other
 // sign, which changes no sum (an accumulator starting at +0 never becomes -0, and x + (+-0) = x otherwise).
 // No fused multiply-add: this file's -ffp-contract=off (CMakeLists.txt) is what keeps them out (the AVX2 target
 // has no FMA, but AVX-512F's instruction set holds it). Compiled for AVX2 (point_avx2) and AVX-512F
 // (point_avx512), chosen at run time as the batched kernels are; a CPU without AVX2 runs the reference.
-// bench_igrf side by side: AVX2 0.173-0.189, AVX-512 0.159-0.176 us a point (the sums' order-by-order additions,
-// the same count in both, are most of what is left).
+// bench_igrf side by side: AVX2 0.173-0.189, AVX-512 0.159-0.176 us a point with each row's sums extracted pair by
+// pair; with the blocks of rows (three runs, best of five each, against the binary before): AVX-512 0.160 ->
+// 0.129-0.132 us (1 609 -> 1 316 instructions), AVX2 1 920 -> 1 828 instructions.
 
 #if SUNSIM_IGRF_LANES && SUNSIM_IGRF_AVX2
 // The lanes' pairs (P, P) of the orders of one half of a vector, for the (g, h) pairs: W = 4 (two orders) or 8
@@ -659,6 +666,53 @@ struct HalfPairs<8> {
   static SUNSIM_IGRF_INLINE void of(const V& v, int half, V& out) {
     out = half ? __builtin_shufflevector(v, v, 4, 4, 5, 5, 6, 6, 7, 7)
                : __builtin_shufflevector(v, v, 0, 0, 1, 1, 2, 2, 3, 3);
+  }
+};
+
+// acc += the G vectors v[0 .. G-1] of G (g, h) pairs (v[i]: row i's pairs of G orders), transposed: acc's pair i
+// gets row i's pair of order 0, then of order 1, ... (W = 4: G = 2; W = 8: G = 4).
+template <int W>
+struct Transposed;
+template <>
+struct Transposed<4> {
+  using V = LanesOf<4>::type;
+  static SUNSIM_IGRF_INLINE void add(const V* v, V& acc) {
+    acc += __builtin_shufflevector(v[0], v[1], 0, 1, 4, 5);
+    acc += __builtin_shufflevector(v[0], v[1], 2, 3, 6, 7);
+  }
+};
+template <>
+struct Transposed<8> {
+  using V = LanesOf<8>::type;
+  static SUNSIM_IGRF_INLINE void add(const V* v, V& acc) {
+    const V t0 = __builtin_shufflevector(v[0], v[1], 0, 1, 2, 3, 8, 9, 10, 11);    // a0 a1 b0 b1
+    const V t1 = __builtin_shufflevector(v[0], v[1], 4, 5, 6, 7, 12, 13, 14, 15);  // a2 a3 b2 b3
+    const V t2 = __builtin_shufflevector(v[2], v[3], 0, 1, 2, 3, 8, 9, 10, 11);    // c0 c1 d0 d1
+    const V t3 = __builtin_shufflevector(v[2], v[3], 4, 5, 6, 7, 12, 13, 14, 15);  // c2 c3 d2 d3
+    acc += __builtin_shufflevector(t0, t2, 0, 1, 4, 5, 8, 9, 12, 13);              // a0 b0 c0 d0
+    acc += __builtin_shufflevector(t0, t2, 2, 3, 6, 7, 10, 11, 14, 15);            // a1 b1 c1 d1
+    acc += __builtin_shufflevector(t1, t3, 0, 1, 4, 5, 8, 9, 12, 13);              // a2 b2 c2 d2
+    acc += __builtin_shufflevector(t1, t3, 2, 3, 6, 7, 10, 11, 14, 15);            // a3 b3 c3 d3
+  }
+};
+
+// The G sums of the pairs of v (g + h of each (g, h) pair), in G lanes.
+template <int W>
+struct PairSums;
+template <>
+struct PairSums<4> {
+  using V = LanesOf<4>::type;
+  using VG = LanesOf<2>::type;
+  static SUNSIM_IGRF_INLINE void of(const V& v, VG& out) {  // (by reference: no vector in the ABI)
+    out = __builtin_shufflevector(v, v, 0, 2) + __builtin_shufflevector(v, v, 1, 3);
+  }
+};
+template <>
+struct PairSums<8> {
+  using V = LanesOf<8>::type;
+  using VG = LanesOf<4>::type;
+  static SUNSIM_IGRF_INLINE void of(const V& v, VG& out) {
+    out = __builtin_shufflevector(v, v, 0, 2, 4, 6) + __builtin_shufflevector(v, v, 1, 3, 5, 7);
   }
 };
 
@@ -709,52 +763,47 @@ SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_lanes(std::size_t iv, double dt, double
   const double ratio = reference_radius_km / r;
   double rr = ratio * ratio;
   double x = 0, y = 0, z = 0;
-  SUNSIM_IGRF_UNROLL
-  for (int n = 1; n <= nmax; ++n) {
-    V ep[chunks];  // deriv_e * P~_{n-1}^m
-    if (n >= 2) {
-      SUNSIM_IGRF_UNROLL
-      for (int c = 0; c <= (n - 1) / W; ++c) {
-        V a, b, e;
-        std::memcpy(&a, sq_a_.data() + n * sq_cols + W * c, sizeof a);
-        std::memcpy(&b, sq_b_.data() + n * sq_cols + W * c, sizeof b);
-        std::memcpy(&e, sq_e_.data() + n * sq_cols + W * c, sizeof e);
-        const V p1 = pt[n - 1][c];
-        V pk = a * ct * p1 - b * pt[n - 2][c];
-        if (c == (n - 1) / W) pk[(n - 1) % W] = diag[n];
-        pt[n][c] = pk;
-        ep[c] = e * p1;
-      }
-    }
-    V2 s = {0.0, 0.0}, east = {0.0, 0.0}, w = {0.0, 0.0};  // S, the east sum and W (g, h parts)
+  V ep[nmax + 1][chunks];  // row n: deriv_e * P~_{n-1}^m (n >= 2)
+  // Row n's recurrence: P~_n^m, m = 1 .. n (the diagonal put in its lane), and ep[n].
+  auto recurrence = [&](int n) SUNSIM_IGRF_INLINE_LAMBDA {
+    if (n < 2) return;
     SUNSIM_IGRF_UNROLL
-    for (int q = 0; G * q + 1 <= n; ++q) {  // orders m .. m + G - 1
-      const int m = G * q + 1;
-      const int k = slot(n, m);
-      V pkd, epd;
-      HalfPairs<W>::of(pt[n][q / 2], q % 2, pkd);
-      V gv, dg, csv, mcv;
-      std::memcpy(&gv, gh + 2 * k, sizeof gv);
-      std::memcpy(&dg, dgh + 2 * k, sizeof dg);
-      std::memcpy(&csv, cs + 2 * m, sizeof csv);
-      std::memcpy(&mcv, mcs + 2 * m, sizeof mcv);
-      const V ghv = gv + dt * dg;  // [1, Eq. 2]
-      const V ghc = ghv * csv;
-      const V ts = ghc * pkd;
-      const V te = ghv * mcv * pkd;
-      V tw = zero;
-      if (m < n) {
-        HalfPairs<W>::of(ep[q / 2], q % 2, epd);
-        tw = ghc * epd;
-      }
-      SUNSIM_IGRF_UNROLL
-      for (int j = 0; j < G; ++j) {  // order m + j: the reference's next term of each sum
-        if (m + j > n) break;
-        s += V2{ts[2 * j], ts[2 * j + 1]};
-        east += V2{te[2 * j], te[2 * j + 1]};
-        if (m + j < n) w += V2{tw[2 * j], tw[2 * j + 1]};
-      }
+    for (int c = 0; c <= (n - 1) / W; ++c) {
+      V a, b, e;
+      std::memcpy(&a, sq_a_.data() + n * sq_cols + W * c, sizeof a);
+      std::memcpy(&b, sq_b_.data() + n * sq_cols + W * c, sizeof b);
+      std::memcpy(&e, sq_e_.data() + n * sq_cols + W * c, sizeof e);
+      const V p1 = pt[n - 1][c];
+      V pk = a * ct * p1 - b * pt[n - 2][c];
+      if (c == (n - 1) / W) pk[(n - 1) % W] = diag[n];
+      pt[n][c] = pk;
+      ep[n][c] = e * p1;
     }
+  };
+  // Row n's terms of the orders m = G q + 1 .. G q + G, (g, h) pairs: ts of S, te of the east sum, tw of W. The
+  // orders beyond the row have P~ = 0 (and P~_{n-1} = 0 from m = n on), so their terms are zeros of either sign.
+  auto terms = [&](int n, int q, V& ts, V& te, V& tw) SUNSIM_IGRF_INLINE_LAMBDA {
+    const int m = G * q + 1;
+    const int k = slot(n, m);
+    V pkd, epd;
+    HalfPairs<W>::of(pt[n][q / 2], q % 2, pkd);
+    V gv, dg, csv, mcv;
+    std::memcpy(&gv, gh + 2 * k, sizeof gv);
+    std::memcpy(&dg, dgh + 2 * k, sizeof dg);
+    std::memcpy(&csv, cs + 2 * m, sizeof csv);
+    std::memcpy(&mcv, mcs + 2 * m, sizeof mcv);
+    const V ghv = gv + dt * dg;  // [1, Eq. 2]
+    const V ghc = ghv * csv;
+    ts = ghc * pkd;
+    te = ghv * mcv * pkd;
+    tw = zero;
+    if (m < n) {
+      HalfPairs<W>::of(ep[n][q / 2], q % 2, epd);
+      tw = ghc * epd;
+    }
+  };
+  // Row n's contribution from its sums S, east and W ((g, h) parts), in the order of the reference.
+  auto finish = [&](int n, const V2& s, const V2& east, const V2& w) SUNSIM_IGRF_INLINE_LAMBDA {
     const double s_n = s[0] + s[1];
     const int k0 = slot(n, 0);
     const double g0 = gh[2 * k0] + dt * dgh[2 * k0];
@@ -764,6 +813,84 @@ SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_lanes(std::size_t iv, double dt, double
     x += rr * xn;
     y += rr * (east[0] + east[1]);
     z -= rr * (n + 1) * zn;
+  };
+  // finish for the G rows n0 .. n0 + G - 1 of a block, their sums' pairs side by side (acc_*: row i's (g, h) in
+  // lanes 2 i, 2 i + 1): the rows' operations done in G lanes (rows), then their contributions added to x, y, z
+  // row after row as finish adds them.
+  using VG = typename LanesOf<G>::type;
+  auto finish_rows = [&](int n0, const V& acc_s, const V& acc_e, const V& acc_w) SUNSIM_IGRF_INLINE_LAMBDA {
+    VG s_n, e_n, w_n;
+    PairSums<W>::of(acc_s, s_n);
+    PairSums<W>::of(acc_e, e_n);
+    PairSums<W>::of(acc_w, w_n);
+    VG nv, n1v, g, dg, dv, p0v, ptv, rrv;
+    SUNSIM_IGRF_UNROLL
+    for (int i = 0; i < G; ++i) {
+      const int n = n0 + i, k0 = slot(n, 0);
+      nv[i] = n;
+      n1v[i] = n + 1;
+      g[i] = gh[2 * k0];
+      dg[i] = dgh[2 * k0];
+      dv[i] = deriv_0_[n];
+      p0v[i] = p0[n];
+      ptv[i] = pt[n][0][0];
+      rr *= ratio;  // (a/r)^(n+2)
+      rrv[i] = rr;
+    }
+    const VG g0 = g + dt * dg;
+    const VG xn = nv * ct * s_n - w_n - g0 * dv * st * ptv;
+    const VG zn = g0 * p0v + st * s_n;
+    const VG tx = rrv * xn, ty = rrv * e_n, tz = rrv * n1v * zn;
+    SUNSIM_IGRF_UNROLL
+    for (int i = 0; i < G; ++i) {
+      x += tx[i];
+      y += ty[i];
+      z -= tz[i];
+    }
+  };
+  // The sums, G rows at a time: rows G b + 1 .. G b + G have b + 1 groups of orders each. Their terms of one
+  // group, G vectors of G pairs (one row each), are transposed into G vectors of one order each (the rows' pairs
+  // side by side), which are added to the rows' accumulators one order after the other: each row's pair gets
+  // its terms in the reference's order, m = 1 .. n, then the zeros of the orders beyond the row (x + (+-0) = x:
+  // an accumulator starting at +0 never becomes -0). A G x G transpose and G additions replace G^2 pair
+  // extractions and additions.
+  constexpr int blocks = nmax / G;
+  SUNSIM_IGRF_UNROLL
+  for (int bl = 0; bl < blocks; ++bl) {
+    const int n0 = G * bl + 1;
+    SUNSIM_IGRF_UNROLL
+    for (int i = 0; i < G; ++i) recurrence(n0 + i);
+    V acc_s = zero, acc_e = zero, acc_w = zero;
+    SUNSIM_IGRF_UNROLL
+    for (int q = 0; q <= bl; ++q) {
+      V ts[G], te[G], tw[G];
+      SUNSIM_IGRF_UNROLL
+      for (int i = 0; i < G; ++i) terms(n0 + i, q, ts[i], te[i], tw[i]);
+      Transposed<W>::add(ts, acc_s);
+      Transposed<W>::add(te, acc_e);
+      Transposed<W>::add(tw, acc_w);
+    }
+    finish_rows(n0, acc_s, acc_e, acc_w);
+  }
+  // The rows after the last whole block, one at a time: each group's terms added order by order.
+  SUNSIM_IGRF_UNROLL
+  for (int n = blocks * G + 1; n <= nmax; ++n) {
+    recurrence(n);
+    V2 s = {0.0, 0.0}, east = {0.0, 0.0}, w = {0.0, 0.0};  // S, the east sum and W (g, h parts)
+    SUNSIM_IGRF_UNROLL
+    for (int q = 0; G * q + 1 <= n; ++q) {  // orders m .. m + G - 1
+      const int m = G * q + 1;
+      V ts, te, tw;
+      terms(n, q, ts, te, tw);
+      SUNSIM_IGRF_UNROLL
+      for (int j = 0; j < G; ++j) {  // order m + j: the reference's next term of each sum
+        if (m + j > n) break;
+        s += V2{ts[2 * j], ts[2 * j + 1]};
+        east += V2{te[2 * j], te[2 * j + 1]};
+        if (m + j < n) w += V2{tw[2 * j], tw[2 * j + 1]};
+      }
+    }
+    finish(n, s, east, w);
   }
   return Vec3(x * cd + z * sd, y, z * cd - x * sd);  // back to the geodetic frame [2]
 }

@@ -111,6 +111,8 @@ else()
     # give their Eigen statement's bits; gyrostat_general.cpp: the general right-hand side's, likewise; sun.cpp
     # and sgp4.cpp: the sines by table and turn, src/small_rotation.hpp, the same bits wherever they are inlined)
     set_source_files_properties(${SUNSIM_NO_CONTRACT_SOURCES} PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+    # (sgp4.cpp: also -fno-math-errno, as igrf.cpp, for its lanes' square roots in one instruction)
+    set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sgp4.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
   endif()
   # lanes/avx.cpp alone is compiled for AVX (4 lanes in a 256-bit register; no FMA: the scalar code's roundings),
   # and called only where the CPU has it (plant_lanes.cpp asks); it includes no Eigen or other inline code (and

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -744,6 +745,273 @@ KernelOut propagate(const Record& rec, double t) {
   return out;
 }
 
+// ---- the near-Earth kernel in SIMD lanes ---------------------------------------------------------------------------
+// propagate_many's three phases for W instants at once, one per lane of a vector (AVX2 + FMA: 4, AVX-512F: 8),
+// each lane doing the scalar statements above operation for operation (this file's -ffp-contract=off keeps
+// every product and sum separate; fmod_exact's one fma is an fma in both), so the same bits. Its domain is the
+// common path: a near-Earth orbit (not deep space), every lane's Newton steps and corrections small enough to be
+// turned (small_rotation.hpp), its angles within the sine table, and no error code but 6. If a lane leaves it,
+// lanes_propagate returns false before writing anything and the instants are propagated one by one instead.
+#if defined(__GNUC__) && defined(__x86_64__)
+#define SUNSIM_SGP4_LANES 1
+#define SUNSIM_SGP4_INLINE inline __attribute__((always_inline))
+
+// sincos_by_table's values (libm's at k / 64), made before main (lanes_propagate runs only after the lanes'
+// flags below, which are initialised after it, are set)
+const detail::SinCosTable lanes_table;
+
+template <int W>
+struct VecOf;
+template <>
+struct VecOf<4> {
+  typedef double V __attribute__((vector_size(32)));
+  typedef long long M __attribute__((vector_size(32)));
+};
+template <>
+struct VecOf<8> {
+  typedef double V __attribute__((vector_size(64)));
+  typedef long long M __attribute__((vector_size(64)));
+};
+
+template <int W>
+struct Lanes {
+  using V = typename VecOf<W>::V;
+  using M = typename VecOf<W>::M;  // a comparison's lanes: -1 true, 0 false
+  static SUNSIM_SGP4_INLINE bool all(const M& m) {  // (a reduction, not a branch a lane)
+    long long r = -1;
+    for (int l = 0; l < W; ++l) r &= m[l];
+    return r != 0;
+  }
+  static SUNSIM_SGP4_INLINE bool any(const M& m) {
+    long long r = 0;
+    for (int l = 0; l < W; ++l) r |= m[l];
+    return r != 0;
+  }
+  static SUNSIM_SGP4_INLINE void abs(const V& x, V& out) {  // std::fabs (the sign bit cleared)
+    M b;
+    std::memcpy(&b, &x, sizeof b);
+    b &= static_cast<long long>(0x7fffffffffffffffULL);
+    std::memcpy(&out, &b, sizeof out);
+  }
+  static SUNSIM_SGP4_INLINE void sqrt(const V& x, V& out) {
+    for (int l = 0; l < W; ++l) out[l] = std::sqrt(x[l]);
+  }
+  // (s, c) turned by d: turn_by_small_angle's statements.
+  static SUNSIM_SGP4_INLINE void turn(V& s, V& c, const V& d) {
+    constexpr double i6 = 1.0 / 6.0, i20 = 1.0 / 20.0, i42 = 1.0 / 42.0;
+    constexpr double i12 = 1.0 / 12.0, i30 = 1.0 / 30.0, i56 = 1.0 / 56.0;
+    const V d2 = d * d;
+    const V sd = d * (1.0 - d2 * i6 * (1.0 - d2 * i20 * (1.0 - d2 * i42)));
+    const V cm = -0.5 * d2 * (1.0 - d2 * i12 * (1.0 - d2 * i30 * (1.0 - d2 * i56)));
+    const V s1 = s + (s * cm + c * sd);
+    const V c1 = c + (c * cm - s * sd);
+    s = s1;
+    c = c1;
+  }
+  // fmod_exact(x, two_pi); false where a lane is outside its fast path (a large quotient, inf, NaN).
+  static SUNSIM_SGP4_INLINE bool fmod_2pi(const V& x, V& out) {
+    V ax;
+    abs(x, ax);
+    if (!all(ax < two_pi * 0x1p40)) return false;
+    const V q = ax / two_pi;
+    // std::trunc(q) for 0 <= q < 2^40, exactly: q rounded to an integer by adding 2^52, then one less where
+    // that rounded up
+    V k = (q + 0x1p52) - 0x1p52, r;
+    k = k > q ? k - 1.0 : k;
+    const V mk = -k;
+    for (int l = 0; l < W; ++l) r[l] = std::fma(mk[l], two_pi, ax[l]);
+    r = r < 0.0 ? r + two_pi : (r >= two_pi ? r - two_pi : r);
+    M rb, xb;
+    std::memcpy(&rb, &r, sizeof rb);
+    std::memcpy(&xb, &x, sizeof xb);
+    rb = (rb & static_cast<long long>(0x7fffffffffffffffULL)) | (xb & static_cast<long long>(0x8000000000000000ULL));
+    std::memcpy(&out, &rb, sizeof out);  // std::copysign(r, x)
+    return true;
+  }
+  // sincos_by_table(x); false where a lane is beyond the table (or NaN).
+  static SUNSIM_SGP4_INLINE bool sincos(const V& x, V& s, V& c) {
+    V ax;
+    abs(x, ax);
+    if (!all(ax <= detail::sincos_table_max)) return false;
+    const detail::SinCosTable& t = lanes_table;
+    V sk, ck, kd;
+    for (int l = 0; l < W; ++l) {
+      const int k = static_cast<int>(ax[l] * 64.0 + 0.5);
+      sk[l] = t.s[k];
+      ck[l] = t.c[k];
+      kd[l] = k / 64.0;
+    }
+    turn(sk, ck, ax - kd);
+    M xb;
+    std::memcpy(&xb, &x, sizeof xb);
+    s = xb < 0 ? -sk : sk;  // std::signbit(x) ? -sk : sk
+    c = ck;
+    return true;
+  }
+};
+
+template <int W>
+SUNSIM_SGP4_INLINE bool lanes_propagate(const Record& rec, const double* t_in, KernelOut* out) {
+  using L = Lanes<W>;
+  using V = typename L::V;
+  using M = typename L::M;
+  constexpr double small = detail::small_turn_max;
+  if (rec.deep || !(rec.no > 0.0)) return false;  // deep space; error 2 (m.nm <= 0)
+  const double xke = rec.xke;
+  V t;
+  std::memcpy(&t, t_in, sizeof t);
+
+  // secular_and_long_period
+  const V xmdf = rec.mo + rec.mdot * t;
+  const V argpdf = rec.argpo + rec.argpdot * t;
+  const V nodedf = rec.nodeo + rec.nodedot * t;
+  const V t2 = t * t;
+  V em = t * 0.0 + rec.ecco, argpm = argpdf, mm = xmdf, nodem = nodedf + rec.nodecf * t2;
+  V tempa = 1.0 - rec.cc1 * t;
+  V tempe = rec.bstar * rec.cc4 * t;
+  V templ = rec.t2cof * t2;
+  if (!rec.isimp) {
+    const V delomg = rec.omgcof * t;
+    V xr, sin_mm, cos_mm;
+    if (!L::fmod_2pi(xmdf, xr) || !L::sincos(xr, sin_mm, cos_mm)) return false;
+    const V delmtemp = 1.0 + rec.eta * cos_mm;
+    const V delm = rec.xmcof * (delmtemp * delmtemp * delmtemp - rec.delmo);
+    const V temp = delomg + delm;
+    mm = xmdf + temp;
+    argpm = argpdf - temp;
+    const V t3 = t2 * t, t4 = t3 * t;
+    tempa = tempa - rec.d2 * t2 - rec.d3 * t3 - rec.d4 * t4;
+    V at;
+    L::abs(temp, at);
+    if (!L::all(at <= small)) return false;
+    L::turn(sin_mm, cos_mm, temp);
+    tempe = tempe + rec.bstar * rec.cc5 * (sin_mm - rec.sinmao);
+    templ = templ + rec.t3cof * t3 + t4 * (rec.t4cof + t * rec.t5cof);
+  }
+  const V am = rec.no_pow_x2o3 * tempa * tempa;
+  V sqrt_am;
+  L::sqrt(am, sqrt_am);
+  const V nm = xke / (am * sqrt_am);
+  em = em - tempe;
+  if (L::any((em >= 1.0) | (em < -0.001) | (am < 0.95))) return false;  // error 1
+  em = em < 1.0e-6 ? t * 0.0 + 1.0e-6 : em;
+  mm = mm + rec.no * templ;
+  V xlm = mm + argpm + nodem;
+  if (!L::fmod_2pi(nodem, nodem) || !L::fmod_2pi(argpm, argpm) || !L::fmod_2pi(xlm, xlm)) return false;
+  if (!L::fmod_2pi(xlm - argpm - nodem, mm)) return false;
+  const V ep = em, argpp = argpm, nodep = nodem, mp = mm;
+  const double sinip = rec.sin_inclo, cosip = rec.cos_inclo;
+  V sin_argpp, cos_argpp;
+  if (!L::sincos(argpp, sin_argpp, cos_argpp)) return false;
+  const V axnl = ep * cos_argpp;
+  const V temp0 = 1.0 / (am * (1.0 - ep * ep));
+  const V aynl = ep * sin_argpp + temp0 * rec.aycof;
+  const V xl = mp + argpp + nodep + temp0 * rec.xlcof * axnl;
+  V u;
+  if (!L::fmod_2pi(xl - nodep, u)) return false;
+
+  // Kepler's equation: each lane's Newton steps while its own |tem5| >= 1e-12, at most 10
+  V eo1 = u, tem5 = t * 0.0 + 9999.9, sineo1 = t * 0.0, coseo1 = t * 0.0, sin_eo1, cos_eo1;
+  if (!L::sincos(u, sin_eo1, cos_eo1)) return false;
+  for (int ktr = 1; ktr <= 10; ++ktr) {
+    V at5;
+    L::abs(tem5, at5);
+    const M going = at5 >= 1.0e-12;
+    if (!L::any(going)) break;
+    V d = 1.0 - cos_eo1 * axnl - sin_eo1 * aynl;
+    d = (u - aynl * cos_eo1 + axnl * sin_eo1 - eo1) / d;
+    V ad;
+    L::abs(d, ad);
+    d = ad >= 0.95 ? (d > 0.0 ? t * 0.0 + 0.95 : t * 0.0 - 0.95) : d;
+    L::abs(d, ad);
+    if (L::any(going & ~(ad <= small))) return false;  // libm's sine and cosine of the new eo1
+    V s1 = sin_eo1, c1 = cos_eo1;
+    L::turn(s1, c1, d);
+    sineo1 = going ? sin_eo1 : sineo1;
+    coseo1 = going ? cos_eo1 : coseo1;
+    tem5 = going ? d : tem5;
+    eo1 = going ? eo1 + d : eo1;
+    sin_eo1 = going ? s1 : sin_eo1;
+    cos_eo1 = going ? c1 : cos_eo1;
+  }
+
+  // short_period
+  const double vkmpersec = wgs72::radius * xke / 60.0;
+  const V ecose = axnl * coseo1 + aynl * sineo1;
+  const V esine = axnl * sineo1 - aynl * coseo1;
+  const V el2 = axnl * axnl + aynl * aynl;
+  const V pl = am * (1.0 - el2);
+  if (L::any(pl < 0.0)) return false;  // error 4
+  const V rl = am * (1.0 - ecose);
+  V sqrt_pl, betal;
+  L::sqrt(pl, sqrt_pl);
+  L::sqrt(1.0 - el2, betal);
+  const V rdotl = sqrt_am * esine / rl;
+  const V rvdotl = sqrt_pl / rl;
+  V temp = esine / (1.0 + betal);
+  const V sinu = am / rl * (sineo1 - aynl - axnl * temp);
+  const V cosu = am / rl * (coseo1 - axnl + aynl * temp);
+  const V sin2u = (cosu + cosu) * sinu;
+  const V cos2u = 1.0 - 2.0 * sinu * sinu;
+  temp = 1.0 / pl;
+  const V temp1 = 0.5 * wgs72::j2 * temp;
+  const V temp2 = temp1 * temp;
+  const double con41 = rec.con41, x1mth2 = rec.x1mth2, x7thm1 = rec.x7thm1;
+  const V mrt = rl * (1.0 - 1.5 * temp2 * betal * con41) + 0.5 * temp1 * x1mth2 * cos2u;
+  const V dsu = -0.25 * temp2 * x7thm1 * sin2u;
+  const V xnode = nodep + 1.5 * temp2 * cosip * sin2u;
+  const V dinc = 1.5 * temp2 * cosip * sinip * cos2u;
+  const V mvt = rdotl - nm * temp1 * x1mth2 * sin2u / xke;
+  const V rvdot = rvdotl + nm * temp1 * (x1mth2 * cos2u + 1.5 * con41) / xke;
+  V adsu, adinc;
+  L::abs(dsu, adsu);
+  L::abs(dinc, adinc);
+  if (!L::all((adsu <= small) & (adinc <= small))) return false;  // atan2 and libm's sines
+  V ru;
+  L::sqrt(sinu * sinu + cosu * cosu, ru);
+  V sinsu = sinu / ru, cossu = cosu / ru;
+  L::turn(sinsu, cossu, dsu);
+  V sini = t * 0.0 + sinip, cosi = t * 0.0 + cosip;
+  L::turn(sini, cosi, dinc);
+  V snod, cnod;
+  if (!L::sincos(xnode, snod, cnod)) return false;
+  const V xmx = -snod * cosi, xmy = cnod * cosi;
+  const V ux = xmx * sinsu + cnod * cossu;
+  const V uy = xmy * sinsu + snod * cossu;
+  const V uz = sini * sinsu;
+  const V vx = xmx * cossu - cnod * sinsu;
+  const V vy = xmy * cossu - snod * sinsu;
+  const V vz = sini * cossu;
+  const V rx = mrt * ux * wgs72::radius, ry = mrt * uy * wgs72::radius, rz = mrt * uz * wgs72::radius;
+  const V vxo = (mvt * ux + rvdot * vx) * vkmpersec, vyo = (mvt * uy + rvdot * vy) * vkmpersec,
+          vzo = (mvt * uz + rvdot * vz) * vkmpersec;
+  for (int l = 0; l < W; ++l) {
+    KernelOut& o = out[l];
+    o.r[0] = rx[l];
+    o.r[1] = ry[l];
+    o.r[2] = rz[l];
+    o.v[0] = vxo[l];
+    o.v[1] = vyo[l];
+    o.v[2] = vzo[l];
+    o.error = mrt[l] < 1.0 ? 6 : 0;  // decayed: the state is still returned [2]
+  }
+  return true;
+}
+
+__attribute__((target("avx2,fma"))) bool lanes_propagate4(const Record& rec, const double* t, KernelOut* out) {
+  return lanes_propagate<4>(rec, t, out);
+}
+__attribute__((target("avx512f"))) bool lanes_propagate8(const Record& rec, const double* t, KernelOut* out) {
+  return lanes_propagate<8>(rec, t, out);
+}
+// Read once at start-up (a call before these initialisers run takes the scalar kernel: the same bits).
+const bool sgp4_lanes4_ok = (__builtin_cpu_init(), __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+const bool sgp4_lanes8_ok = (__builtin_cpu_init(), __builtin_cpu_supports("avx512f") != 0);
+const int sgp4_lanes = sgp4_lanes8_ok ? 8 : sgp4_lanes4_ok ? 4 : 0;
+#else
+#define SUNSIM_SGP4_LANES 0
+#endif
+
 // ---- initl and sgp4init [2] ---------------------------------------------------------------------------------------
 std::shared_ptr<const Record> sgp4init(const Tle& tle) {
   auto rec = std::make_shared<Record>();
@@ -913,14 +1181,51 @@ Sgp4State Sgp4::at_minutes(double tsince_min) const {
 }
 
 void Sgp4::at_many_minutes(const double* tsince_min, std::size_t n, Sgp4State* out) const {
+  at_many_minutes(tsince_min, n, out, -1);
+}
+
+int Sgp4::lanes_chosen() {
+#if SUNSIM_SGP4_LANES
+  return sgp4_lanes;
+#else
+  return 0;
+#endif
+}
+
+std::size_t Sgp4::at_many_minutes(const double* tsince_min, std::size_t n, Sgp4State* out, int lanes) const {
+  if (lanes == -1) lanes = lanes_chosen();
+  if (lanes != 0 && lanes != 4 && lanes != 8)
+    throw ConfigError("sgp4: lanes " + std::to_string(lanes) + " is not allowed; allowed: -1 (automatic), 0, 4, 8");
+#if SUNSIM_SGP4_LANES
+  const bool ok4 = sgp4_lanes4_ok, ok8 = sgp4_lanes8_ok;
+#else
+  const bool ok4 = false, ok8 = false;
+#endif
+  if ((lanes == 4 && !ok4) || (lanes == 8 && !ok8))
+    throw ConfigError("sgp4: lanes " + std::to_string(lanes) + " forced on a CPU without " +
+                      (lanes == 8 ? "AVX-512F" : "AVX2 and FMA") + "; allowed here: -1, 0" + (ok4 ? ", 4" : "") +
+                      (ok8 ? ", 8" : ""));
+  std::size_t in_lanes = 0;
   if (init_error_ != 0 && init_error_ != 6) {
     for (std::size_t i = 0; i < n; ++i) out[i] = at_minutes(tsince_min[i]);
-    return;
+    return in_lanes;
   }
   KernelOut k[propagate_batch];
   for (std::size_t i0 = 0; i0 < n; i0 += propagate_batch) {
     const std::size_t m = std::min(propagate_batch, n - i0);
-    propagate_many(*rec_, tsince_min + i0, m, k);
+    bool done = false;
+#if SUNSIM_SGP4_LANES
+    if (m == propagate_batch && lanes == 8)
+      done = lanes_propagate8(*rec_, tsince_min + i0, k) && lanes_propagate8(*rec_, tsince_min + i0 + 8, k + 8);
+    else if (m == propagate_batch && lanes == 4)
+      done = lanes_propagate4(*rec_, tsince_min + i0, k) && lanes_propagate4(*rec_, tsince_min + i0 + 4, k + 4) &&
+             lanes_propagate4(*rec_, tsince_min + i0 + 8, k + 8) &&
+             lanes_propagate4(*rec_, tsince_min + i0 + 12, k + 12);
+#endif
+    if (done)
+      ++in_lanes;
+    else
+      propagate_many(*rec_, tsince_min + i0, m, k);
     for (std::size_t i = 0; i < m; ++i) {
       Sgp4State& s = out[i0 + i];
       s.error = k[i].error;
@@ -928,6 +1233,7 @@ void Sgp4::at_many_minutes(const double* tsince_min, std::size_t n, Sgp4State* o
       s.v_i = Vec3(k[i].v[0], k[i].v[1], k[i].v[2]) * units::km;
     }
   }
+  return in_lanes;
 }
 
 }  // namespace adcs

@@ -274,6 +274,50 @@ TEST_CASE("at_many_minutes gives the bits of at_minutes and its errors", "[sgp4]
   CHECK(errors > 0);  // the failures were exercised
 }
 
+TEST_CASE("at_many_minutes in SIMD lanes gives the bits of at_minutes", "[sgp4]") {
+  // The lanes (AVX-512F: 8, AVX2 + FMA: 4, whichever this CPU runs) against one instant at a time, bit for bit:
+  // every case of SGP4-VER.TLE, 0.1-s samples as a run's environment asks for them, in 400 windows of 32 (two
+  // groups of 16) spread over the case's verification span and beyond (its failures), so that the groups that
+  // stay on the lanes' common path are exercised (counted: most near-Earth ones) and those that leave it fall
+  // back. Tolerance none: the lanes do each instant's operations.
+  std::vector<int> lanes_here = {0};
+  if (Sgp4::lanes_chosen() >= 4) lanes_here.push_back(4);
+  if (Sgp4::lanes_chosen() == 8) lanes_here.push_back(8);
+  if (lanes_here.size() == 1) WARN("this CPU has no AVX2 + FMA: the SGP4 lanes are not tested here");
+  for (const int lanes : lanes_here) {
+    long differ = 0, n = 0, groups = 0, in_lanes = 0, near_earth_groups = 0;
+    for (const VerCase& c : read_cases()) {
+      const Sgp4 sat(parse_tle(c.l1, c.l2));
+      const double span = (c.stop - c.start) * 1.2;
+      for (int w = 0; w < 400; ++w) {
+        std::vector<double> ts(32);
+        const double t0 = c.start + span * w / 400.0;
+        for (int i = 0; i < 32; ++i) ts[i] = t0 + i / 600.0;
+        std::vector<Sgp4State> out(ts.size());
+        in_lanes += static_cast<long>(sat.at_many_minutes(ts.data(), ts.size(), out.data(), lanes));
+        groups += 2;
+        if (!sat.deep_space()) near_earth_groups += 2;
+        for (std::size_t i = 0; i < ts.size(); ++i, ++n) {
+          const Sgp4State one = sat.at_minutes(ts[i]);
+          if (one.error != out[i].error || std::memcmp(one.r_i.data(), out[i].r_i.data(), 3 * sizeof(double)) ||
+              std::memcmp(one.v_i.data(), out[i].v_i.data(), 3 * sizeof(double)))
+            ++differ;
+        }
+      }
+    }
+    INFO("lanes " << lanes << ": " << differ << " of " << n << " instants differ; " << in_lanes << " of " << groups
+                  << " groups in lanes (" << near_earth_groups << " near Earth)");
+    CHECK(differ == 0);
+    if (lanes == 0) CHECK(in_lanes == 0);
+    if (lanes > 0) CHECK(in_lanes > near_earth_groups / 2);
+  }
+  const double t[16] = {};
+  Sgp4State out[16];
+  const Sgp4 sat(parse_tle(read_cases()[0].l1, read_cases()[0].l2));
+  CHECK_THROWS_WITH(sat.at_many_minutes(t, 16, out, 3),
+                    Catch::Matchers::Contains("lanes 3 is not allowed; allowed: -1 (automatic), 0, 4, 8"));
+}
+
 TEST_CASE("at_minutes keeps its bits (a regression anchor)", "[sgp4]") {
   // A regression anchor: the batched test above compares the code with itself, and the verification test's
   // 2e-7 km could not see a change in the last bits. FNV-1a 64 of the error code and every bit of r and v,

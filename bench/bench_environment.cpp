@@ -9,6 +9,7 @@
 // compiler from removing the work.
 // These are the figures bench/notes.md quotes for the environment's blocks (its at_many rows); the stage by
 // stage split is bench/profile.sh's (instructions, exact).
+// Then SGP4 alone, case4000_env's TLE, per lane width this CPU runs (Sgp4::at_many_minutes with its lanes forced).
 // Output: a table, then one machine-readable line `BENCH env_ns_... ...`.
 #include <algorithm>
 #include <chrono>
@@ -20,7 +21,9 @@
 #include "adcs/config.hpp"
 #include "adcs/environment.hpp"
 #include "adcs/igrf.hpp"
+#include "adcs/sgp4.hpp"
 #include "adcs/simulation.hpp"
+#include "adcs/tle.hpp"
 
 namespace {
 
@@ -84,6 +87,29 @@ int main(int argc, char** argv) {
       interp_ns.push_back(ns_since(t0, static_cast<double>(day + 1)));
     }
   }
+  // SGP4 alone (case4000_env's TLE), a day of 0.1-s instants in blocks of 4096, per lane width this CPU runs
+  // (Sgp4::at_many_minutes with its lanes forced: 0 is the instants side by side in scalars), interleaved.
+  std::vector<int> widths = {0};
+  if (adcs::Sgp4::lanes_chosen() >= 4) widths.push_back(4);
+  if (adcs::Sgp4::lanes_chosen() == 8) widths.push_back(8);
+  std::vector<std::vector<double>> sgp4_ns(widths.size());
+  {
+    const std::vector<std::string> lines = adcs::environment_settings(sources[1].rc.scenario).tle;  // [name,] l1, l2
+    const std::size_t o = lines.size() == 3 ? 1 : 0;
+    const adcs::Sgp4 sat(adcs::parse_tle(lines[o], lines[o + 1]));
+    std::vector<adcs::Sgp4State> states(static_cast<std::size_t>(block));
+    for (int r = 0; r < repeats; ++r)
+      for (std::size_t w = 0; w < widths.size(); ++w) {
+        const auto t0 = clk::now();
+        for (long k0 = 0; k0 < day; k0 += block) {
+          const long n = std::min(block, day - k0);
+          for (long i = 0; i < n; ++i) t[static_cast<std::size_t>(i)] = static_cast<double>(k0 + i) / 600.0;
+          sat.at_many_minutes(t.data(), static_cast<std::size_t>(n), states.data(), widths[w]);
+          checksum += states[0].r_i[0] + states[static_cast<std::size_t>(n - 1)].v_i[1];
+        }
+        sgp4_ns[w].push_back(ns_since(t0, static_cast<double>(day)));
+      }
+  }
   std::printf("the environment per control sample (0.1 s; a day, blocks of %ld), %d repeats (median)\n", block,
               repeats);
   std::printf("%-64s %12s %12s\n", "entry", "ns median", "ns best");
@@ -93,9 +119,14 @@ int main(int argc, char** argv) {
   }
   std::printf("%-64s %12.1f %12.1f\n", "EnvironmentStream inline, case4000.json, environment_interval_s = 5",
               median(interp_ns), best(interp_ns));
+  for (std::size_t w = 0; w < widths.size(); ++w) {
+    const std::string label = "  of it: Sgp4::at_many_minutes, case4000_env's TLE, lanes " + std::to_string(widths[w]);
+    std::printf("%-64s %12.1f %12.1f\n", label.c_str(), median(sgp4_ns[w]), best(sgp4_ns[w]));
+  }
   std::printf("checksum %.17g\n", checksum);
   std::printf("BENCH env_ns_case4000=%.1f env_ns_case4000_env=%.1f env_ns_realistic4000=%.1f "
-              "env_interp_ns_case4000=%.1f\n",
-              median(exact_ns[0]), median(exact_ns[1]), median(exact_ns[2]), median(interp_ns));
+              "env_interp_ns_case4000=%.1f sgp4_ns_scalar=%.1f sgp4_ns_lanes=%.1f sgp4_lanes=%d\n",
+              median(exact_ns[0]), median(exact_ns[1]), median(exact_ns[2]), median(interp_ns), median(sgp4_ns[0]),
+              median(sgp4_ns.back()), widths.back());
   return 0;
 }

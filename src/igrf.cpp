@@ -460,14 +460,17 @@ struct LanesOf;
 template <>
 struct LanesOf<2> {
   typedef double type __attribute__((vector_size(16)));
+  typedef long long mask __attribute__((vector_size(16)));
 };
 template <>
 struct LanesOf<4> {
   typedef double type __attribute__((vector_size(32)));
+  typedef long long mask __attribute__((vector_size(32)));
 };
 template <>
 struct LanesOf<8> {
   typedef double type __attribute__((vector_size(64)));
+  typedef long long mask __attribute__((vector_size(64)));
 };
 }  // namespace
 #else
@@ -780,8 +783,19 @@ SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_lanes(std::size_t iv, double dt, double
       ep[n][c] = e * p1;
     }
   };
+  // v's first `orders` (g, h) pairs kept, the others set to +0 (a mask: one AND).
+  auto keep_orders = [&](V& v, int orders) SUNSIM_IGRF_INLINE_LAMBDA {
+    using M = typename LanesOf<W>::mask;
+    M keep, bits;
+    for (int l = 0; l < W; ++l) keep[l] = l < 2 * orders ? -1 : 0;
+    std::memcpy(&bits, &v, sizeof bits);
+    bits &= keep;
+    std::memcpy(&v, &bits, sizeof v);
+  };
   // Row n's terms of the orders m = G q + 1 .. G q + G, (g, h) pairs: ts of S, te of the east sum, tw of W. The
-  // orders beyond the row have P~ = 0 (and P~_{n-1} = 0 from m = n on), so their terms are zeros of either sign.
+  // orders beyond the row (whose slots hold the next row's coefficients) get zero coefficients, and W's terms
+  // from m = n on are zeros (the reference has none there): so they are zeros of either sign even where a
+  // coefficient g + dt dg overflows (a date ~1e300 years away), where a product with P~ = 0 would be a NaN.
   auto terms = [&](int n, int q, V& ts, V& te, V& tw) SUNSIM_IGRF_INLINE_LAMBDA {
     const int m = G * q + 1;
     const int k = slot(n, m);
@@ -792,7 +806,8 @@ SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_lanes(std::size_t iv, double dt, double
     std::memcpy(&dg, dgh + 2 * k, sizeof dg);
     std::memcpy(&csv, cs + 2 * m, sizeof csv);
     std::memcpy(&mcv, mcs + 2 * m, sizeof mcv);
-    const V ghv = gv + dt * dg;  // [1, Eq. 2]
+    V ghv = gv + dt * dg;  // [1, Eq. 2]
+    if (m + G - 1 > n) keep_orders(ghv, n - m + 1);
     const V ghc = ghv * csv;
     ts = ghc * pkd;
     te = ghv * mcv * pkd;
@@ -800,6 +815,7 @@ SUNSIM_IGRF_INLINE Vec3 IgrfModel::point_lanes(std::size_t iv, double dt, double
     if (m < n) {
       HalfPairs<W>::of(ep[n][q / 2], q % 2, epd);
       tw = ghc * epd;
+      if (m + G - 1 >= n) keep_orders(tw, n - m);
     }
   };
   // Row n's contribution from its sums S, east and W ((g, h) parts), in the order of the reference.

@@ -742,7 +742,8 @@ TEST_CASE("igrf: the vectorised field_ned_nT equals the previous single-point co
     }
     // (b) special points: the poles and the equator exactly, the meridians 0 and 180 deg exactly, heights 0 and
     // 2000 km and a few outside (below the ellipsoid, GEO), every epoch, the range's ends and just below epochs.
-    std::vector<double> dates = {y0, y1, model.sv_end(), 2022.42};
+    // (and dates ~1e300 years away, where the coefficients g + dt dg overflow: the same infinities and NaNs)
+    std::vector<double> dates = {y0, y1, model.sv_end(), 2022.42, 1e300, -1e300, 1e307, -1e307};
     for (const double e : model.epochs()) {
       dates.push_back(e);
       dates.push_back(std::nextafter(e, 0.0));

@@ -649,7 +649,8 @@ void IgrfModel::batch_avx512(std::size_t count, const Points& p, Vec3* b_n_nT) c
 // (point_avx512), chosen at run time as the batched kernels are; a CPU without AVX2 runs the reference.
 // bench_igrf side by side: AVX2 0.173-0.189, AVX-512 0.159-0.176 us a point with each row's sums extracted pair by
 // pair; with the blocks of rows (three runs, best of five each, against the binary before): AVX-512 0.160 ->
-// 0.129-0.132 us (1 609 -> 1 316 instructions), AVX2 1 920 -> 1 828 instructions.
+// 0.129-0.132 us (1 609 -> 1 316 instructions; 1 361 with the mask of the orders beyond a row), AVX2 1 920 ->
+// 1 814 instructions.
 
 #if SUNSIM_IGRF_LANES && SUNSIM_IGRF_AVX2
 // The lanes' pairs (P, P) of the orders of one half of a vector, for the (g, h) pairs: W = 4 (two orders) or 8

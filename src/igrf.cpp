@@ -38,6 +38,7 @@
 
 #include "adcs/error.hpp"
 #include "adcs/units.hpp"
+#include "lanes/vectors.hpp"
 #include "small_rotation.hpp"
 
 namespace adcs {
@@ -454,25 +455,7 @@ Vec3 IgrfModel::field_ned_nT(double year_dec, const Geodetic& p) const {
 // predict its exit once per degree, which costs less).
 #define SUNSIM_IGRF_ROLLED _Pragma("GCC unroll 1")
 #define SUNSIM_IGRF_UNROLL2 _Pragma("GCC unroll 2")
-namespace {
-template <int W>
-struct LanesOf;
-template <>
-struct LanesOf<2> {
-  typedef double type __attribute__((vector_size(16)));
-  typedef long long mask __attribute__((vector_size(16)));
-};
-template <>
-struct LanesOf<4> {
-  typedef double type __attribute__((vector_size(32)));
-  typedef long long mask __attribute__((vector_size(32)));
-};
-template <>
-struct LanesOf<8> {
-  typedef double type __attribute__((vector_size(64)));
-  typedef long long mask __attribute__((vector_size(64)));
-};
-}  // namespace
+using detail::LanesOf;  // lanes/vectors.hpp
 #else
 #define SUNSIM_IGRF_LANES 0
 #define SUNSIM_IGRF_INLINE inline

@@ -20,9 +20,16 @@
 #include "adcs/orbit.hpp"
 #include "adcs/remainder.hpp"
 #include "adcs/units.hpp"
+#include "lanes/vectors.hpp"
 #include "small_rotation.hpp"
 
 namespace adcs {
+
+#if defined(__GNUC__)
+#define SGP4_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define SGP4_ALWAYS_INLINE inline
+#endif
 
 namespace {
 
@@ -638,6 +645,63 @@ inline void kepler_step(Phase& ph) {
   }
 }
 
+// The short-period part's straight-line statements, for one instant (T = double: short_period) or for W
+// instants in SIMD lanes (T = a vector: lanes_propagate), one source for both, so that the lanes keep the
+// scalar operations. The caller takes the square roots (std::sqrt, or lane by lane).
+template <class T>
+struct ShortPeriodTerms {
+  T rl, rdotl, rvdotl, betal, sinu, cosu, sin2u, cos2u, temp1, temp2;
+};
+template <class T>
+SGP4_ALWAYS_INLINE void short_period_terms(const T& am, const T& pl, const T& ecose, const T& esine, const T& axnl,
+                                           const T& aynl, const T& sineo1, const T& coseo1, const T& sqrt_am,
+                                           const T& sqrt_pl, const T& betal, ShortPeriodTerms<T>& o) {
+  o.rl = am * (1.0 - ecose);
+  o.rdotl = sqrt_am * esine / o.rl;
+  o.rvdotl = sqrt_pl / o.rl;
+  o.betal = betal;
+  T temp = esine / (1.0 + betal);
+  o.sinu = am / o.rl * (sineo1 - aynl - axnl * temp);
+  o.cosu = am / o.rl * (coseo1 - axnl + aynl * temp);
+  o.sin2u = (o.cosu + o.cosu) * o.sinu;
+  o.cos2u = 1.0 - 2.0 * o.sinu * o.sinu;
+  temp = 1.0 / pl;
+  o.temp1 = 0.5 * wgs72::j2 * temp;
+  o.temp2 = o.temp1 * temp;
+}
+// The short-period periodics: mrt, su's and the inclination's corrections dsu and dinc, the node, mvt, rvdot.
+template <class T>
+SGP4_ALWAYS_INLINE void short_period_periodics(const ShortPeriodTerms<T>& p, const T& nodep, const T& nm,
+                                               double cosip, double sinip, double con41, double x1mth2,
+                                               double x7thm1, double xke, T& mrt, T& dsu, T& xnode, T& dinc,
+                                               T& mvt, T& rvdot) {
+  mrt = p.rl * (1.0 - 1.5 * p.temp2 * p.betal * con41) + 0.5 * p.temp1 * x1mth2 * p.cos2u;
+  dsu = -0.25 * p.temp2 * x7thm1 * p.sin2u;  // su = atan2(sinu, cosu) + dsu
+  xnode = nodep + 1.5 * p.temp2 * cosip * p.sin2u;
+  dinc = 1.5 * p.temp2 * cosip * sinip * p.cos2u;  // xinc = xincp + dinc
+  mvt = p.rdotl - nm * p.temp1 * x1mth2 * p.sin2u / xke;
+  rvdot = p.rvdotl + nm * p.temp1 * (x1mth2 * p.cos2u + 1.5 * con41) / xke;
+}
+// The orientation vectors, then r (km) and v (km/s).
+template <class T>
+SGP4_ALWAYS_INLINE void short_period_state(const T& mrt, const T& mvt, const T& rvdot, const T& sinsu,
+                                           const T& cossu, const T& sini, const T& cosi, const T& snod,
+                                           const T& cnod, double vkmpersec, T* r, T* v) {
+  const T xmx = -snod * cosi, xmy = cnod * cosi;
+  const T ux = xmx * sinsu + cnod * cossu;
+  const T uy = xmy * sinsu + snod * cossu;
+  const T uz = sini * sinsu;
+  const T vx = xmx * cossu - cnod * sinsu;
+  const T vy = xmy * cossu - snod * sinsu;
+  const T vz = sini * cossu;
+  r[0] = mrt * ux * wgs72::radius;
+  r[1] = mrt * uy * wgs72::radius;
+  r[2] = mrt * uz * wgs72::radius;
+  v[0] = (mvt * ux + rvdot * vx) * vkmpersec;
+  v[1] = (mvt * uy + rvdot * vy) * vkmpersec;
+  v[2] = (mvt * uz + rvdot * vz) * vkmpersec;
+}
+
 void short_period(const Record& rec, const Phase& ph, KernelOut& out) {
   const double xke = rec.xke;
   const double vkmpersec = wgs72::radius * xke / 60.0;
@@ -654,18 +718,10 @@ void short_period(const Record& rec, const Phase& ph, KernelOut& out) {
     out.error = 4;
     return;
   }
-  const double rl = am * (1.0 - ecose);
-  const double rdotl = std::sqrt(am) * esine / rl;
-  const double rvdotl = std::sqrt(pl) / rl;
-  const double betal = std::sqrt(1.0 - el2);
-  double temp = esine / (1.0 + betal);
-  const double sinu = am / rl * (sineo1 - aynl - axnl * temp);
-  const double cosu = am / rl * (coseo1 - axnl + aynl * temp);
-  const double sin2u = (cosu + cosu) * sinu;
-  const double cos2u = 1.0 - 2.0 * sinu * sinu;
-  temp = 1.0 / pl;
-  const double temp1 = 0.5 * wgs72::j2 * temp;
-  const double temp2 = temp1 * temp;
+  ShortPeriodTerms<double> p;
+  short_period_terms(am, pl, ecose, esine, axnl, aynl, sineo1, coseo1, std::sqrt(am), std::sqrt(pl),
+                     std::sqrt(1.0 - el2), p);
+  const double sinu = p.sinu, cosu = p.cosu;
 
   // Short-period periodics.
   if (rec.deep) {
@@ -674,12 +730,9 @@ void short_period(const Record& rec, const Phase& ph, KernelOut& out) {
     x1mth2 = 1.0 - cosisq;
     x7thm1 = 7.0 * cosisq - 1.0;
   }
-  const double mrt = rl * (1.0 - 1.5 * temp2 * betal * con41) + 0.5 * temp1 * x1mth2 * cos2u;
-  const double dsu = -0.25 * temp2 * x7thm1 * sin2u;  // su = atan2(sinu, cosu) + dsu
-  const double xnode = ph.nodep + 1.5 * temp2 * cosip * sin2u;
-  const double dinc = 1.5 * temp2 * cosip * sinip * cos2u;  // xinc = xincp + dinc
-  const double mvt = rdotl - ph.nm * temp1 * x1mth2 * sin2u / xke;
-  const double rvdot = rvdotl + ph.nm * temp1 * (x1mth2 * cos2u + 1.5 * con41) / xke;
+  double mrt, dsu, xnode, dinc, mvt, rvdot;
+  short_period_periodics(p, ph.nodep, ph.nm, cosip, sinip, con41, x1mth2, x7thm1, xke, mrt, dsu, xnode, dinc, mvt,
+                         rvdot);
 
   // Orientation vectors.
   // The sines and cosines of su and xinc: those of the angles they correct, (sinu, cosu) normalised and (sinip,
@@ -702,20 +755,7 @@ void short_period(const Record& rec, const Phase& ph, KernelOut& out) {
   }
   double snod, cnod;
   detail::sincos_by_table(xnode, snod, cnod);
-  const double xmx = -snod * cosi, xmy = cnod * cosi;
-  const double ux = xmx * sinsu + cnod * cossu;
-  const double uy = xmy * sinsu + snod * cossu;
-  const double uz = sini * sinsu;
-  const double vx = xmx * cossu - cnod * sinsu;
-  const double vy = xmy * cossu - snod * sinsu;
-  const double vz = sini * cossu;
-
-  out.r[0] = mrt * ux * wgs72::radius;
-  out.r[1] = mrt * uy * wgs72::radius;
-  out.r[2] = mrt * uz * wgs72::radius;
-  out.v[0] = (mvt * ux + rvdot * vx) * vkmpersec;
-  out.v[1] = (mvt * uy + rvdot * vy) * vkmpersec;
-  out.v[2] = (mvt * uz + rvdot * vz) * vkmpersec;
+  short_period_state(mrt, mvt, rvdot, sinsu, cossu, sini, cosi, snod, cnod, vkmpersec, out.r, out.v);
   if (mrt < 1.0) out.error = 6;  // decayed: the state is still returned [2]
 }
 
@@ -761,22 +801,9 @@ KernelOut propagate(const Record& rec, double t) {
 const detail::SinCosTable lanes_table;
 
 template <int W>
-struct VecOf;
-template <>
-struct VecOf<4> {
-  typedef double V __attribute__((vector_size(32)));
-  typedef long long M __attribute__((vector_size(32)));
-};
-template <>
-struct VecOf<8> {
-  typedef double V __attribute__((vector_size(64)));
-  typedef long long M __attribute__((vector_size(64)));
-};
-
-template <int W>
 struct Lanes {
-  using V = typename VecOf<W>::V;
-  using M = typename VecOf<W>::M;  // a comparison's lanes: -1 true, 0 false
+  using V = typename detail::LanesOf<W>::type;  // lanes/vectors.hpp
+  using M = typename detail::LanesOf<W>::mask;  // a comparison's lanes: -1 true, 0 false
   static SUNSIM_SGP4_INLINE bool all(const M& m) {  // (a reduction, not a branch a lane)
     long long r = -1;
     for (int l = 0; l < W; ++l) r &= m[l];
@@ -795,18 +822,6 @@ struct Lanes {
   }
   static SUNSIM_SGP4_INLINE void sqrt(const V& x, V& out) {
     for (int l = 0; l < W; ++l) out[l] = std::sqrt(x[l]);
-  }
-  // (s, c) turned by d: turn_by_small_angle's statements.
-  static SUNSIM_SGP4_INLINE void turn(V& s, V& c, const V& d) {
-    constexpr double i6 = 1.0 / 6.0, i20 = 1.0 / 20.0, i42 = 1.0 / 42.0;
-    constexpr double i12 = 1.0 / 12.0, i30 = 1.0 / 30.0, i56 = 1.0 / 56.0;
-    const V d2 = d * d;
-    const V sd = d * (1.0 - d2 * i6 * (1.0 - d2 * i20 * (1.0 - d2 * i42)));
-    const V cm = -0.5 * d2 * (1.0 - d2 * i12 * (1.0 - d2 * i30 * (1.0 - d2 * i56)));
-    const V s1 = s + (s * cm + c * sd);
-    const V c1 = c + (c * cm - s * sd);
-    s = s1;
-    c = c1;
   }
   // fmod_exact(x, two_pi); false where a lane is outside its fast path (a large quotient, inf, NaN).
   static SUNSIM_SGP4_INLINE bool fmod_2pi(const V& x, V& out) {
@@ -841,7 +856,7 @@ struct Lanes {
       ck[l] = t.c[k];
       kd[l] = k / 64.0;
     }
-    turn(sk, ck, ax - kd);
+    detail::turn_by_small_angle(sk, ck, V(ax - kd));
     M xb;
     std::memcpy(&xb, &x, sizeof xb);
     s = xb < 0 ? -sk : sk;  // std::signbit(x) ? -sk : sk
@@ -884,7 +899,7 @@ SUNSIM_SGP4_INLINE bool lanes_propagate(const Record& rec, const double* t_in, K
     V at;
     L::abs(temp, at);
     if (!L::all(at <= small)) return false;
-    L::turn(sin_mm, cos_mm, temp);
+    detail::turn_by_small_angle(sin_mm, cos_mm, temp);
     tempe = tempe + rec.bstar * rec.cc5 * (sin_mm - rec.sinmao);
     templ = templ + rec.t3cof * t3 + t4 * (rec.t4cof + t * rec.t5cof);
   }
@@ -926,7 +941,7 @@ SUNSIM_SGP4_INLINE bool lanes_propagate(const Record& rec, const double* t_in, K
     L::abs(d, ad);
     if (L::any(going & ~(ad <= small))) return false;  // libm's sine and cosine of the new eo1
     V s1 = sin_eo1, c1 = cos_eo1;
-    L::turn(s1, c1, d);
+    detail::turn_by_small_angle(s1, c1, d);
     sineo1 = going ? sin_eo1 : sineo1;
     coseo1 = going ? cos_eo1 : coseo1;
     tem5 = going ? d : tem5;
@@ -942,27 +957,15 @@ SUNSIM_SGP4_INLINE bool lanes_propagate(const Record& rec, const double* t_in, K
   const V el2 = axnl * axnl + aynl * aynl;
   const V pl = am * (1.0 - el2);
   if (L::any(pl < 0.0)) return false;  // error 4
-  const V rl = am * (1.0 - ecose);
   V sqrt_pl, betal;
   L::sqrt(pl, sqrt_pl);
   L::sqrt(1.0 - el2, betal);
-  const V rdotl = sqrt_am * esine / rl;
-  const V rvdotl = sqrt_pl / rl;
-  V temp = esine / (1.0 + betal);
-  const V sinu = am / rl * (sineo1 - aynl - axnl * temp);
-  const V cosu = am / rl * (coseo1 - axnl + aynl * temp);
-  const V sin2u = (cosu + cosu) * sinu;
-  const V cos2u = 1.0 - 2.0 * sinu * sinu;
-  temp = 1.0 / pl;
-  const V temp1 = 0.5 * wgs72::j2 * temp;
-  const V temp2 = temp1 * temp;
-  const double con41 = rec.con41, x1mth2 = rec.x1mth2, x7thm1 = rec.x7thm1;
-  const V mrt = rl * (1.0 - 1.5 * temp2 * betal * con41) + 0.5 * temp1 * x1mth2 * cos2u;
-  const V dsu = -0.25 * temp2 * x7thm1 * sin2u;
-  const V xnode = nodep + 1.5 * temp2 * cosip * sin2u;
-  const V dinc = 1.5 * temp2 * cosip * sinip * cos2u;
-  const V mvt = rdotl - nm * temp1 * x1mth2 * sin2u / xke;
-  const V rvdot = rvdotl + nm * temp1 * (x1mth2 * cos2u + 1.5 * con41) / xke;
+  ShortPeriodTerms<V> p;
+  short_period_terms(am, pl, ecose, esine, axnl, aynl, sineo1, coseo1, sqrt_am, sqrt_pl, betal, p);
+  const V sinu = p.sinu, cosu = p.cosu;
+  V mrt, dsu, xnode, dinc, mvt, rvdot;
+  short_period_periodics(p, nodep, nm, cosip, sinip, rec.con41, rec.x1mth2, rec.x7thm1, xke, mrt, dsu, xnode, dinc,
+                         mvt, rvdot);
   V adsu, adinc;
   L::abs(dsu, adsu);
   L::abs(dinc, adinc);
@@ -970,29 +973,19 @@ SUNSIM_SGP4_INLINE bool lanes_propagate(const Record& rec, const double* t_in, K
   V ru;
   L::sqrt(sinu * sinu + cosu * cosu, ru);
   V sinsu = sinu / ru, cossu = cosu / ru;
-  L::turn(sinsu, cossu, dsu);
+  detail::turn_by_small_angle(sinsu, cossu, dsu);
   V sini = t * 0.0 + sinip, cosi = t * 0.0 + cosip;
-  L::turn(sini, cosi, dinc);
+  detail::turn_by_small_angle(sini, cosi, dinc);
   V snod, cnod;
   if (!L::sincos(xnode, snod, cnod)) return false;
-  const V xmx = -snod * cosi, xmy = cnod * cosi;
-  const V ux = xmx * sinsu + cnod * cossu;
-  const V uy = xmy * sinsu + snod * cossu;
-  const V uz = sini * sinsu;
-  const V vx = xmx * cossu - cnod * sinsu;
-  const V vy = xmy * cossu - snod * sinsu;
-  const V vz = sini * cossu;
-  const V rx = mrt * ux * wgs72::radius, ry = mrt * uy * wgs72::radius, rz = mrt * uz * wgs72::radius;
-  const V vxo = (mvt * ux + rvdot * vx) * vkmpersec, vyo = (mvt * uy + rvdot * vy) * vkmpersec,
-          vzo = (mvt * uz + rvdot * vz) * vkmpersec;
+  V r[3], v[3];
+  short_period_state(mrt, mvt, rvdot, sinsu, cossu, sini, cosi, snod, cnod, vkmpersec, r, v);
   for (int l = 0; l < W; ++l) {
     KernelOut& o = out[l];
-    o.r[0] = rx[l];
-    o.r[1] = ry[l];
-    o.r[2] = rz[l];
-    o.v[0] = vxo[l];
-    o.v[1] = vyo[l];
-    o.v[2] = vzo[l];
+    for (int k = 0; k < 3; ++k) {
+      o.r[k] = r[k][l];
+      o.v[k] = v[k][l];
+    }
     o.error = mrt[l] < 1.0 ? 6 : 0;  // decayed: the state is still returned [2]
   }
   return true;

@@ -15,15 +15,17 @@ namespace detail {
 
 inline constexpr double small_turn_max = 1.0 / 64.0;  // rad: the largest step turned by series
 
-// (s, c) = (sin x, cos x) becomes (sin(x + d), cos(x + d)) for |d| <= small_turn_max.
-inline void turn_by_small_angle(double& s, double& c, double d) {
+// (s, c) = (sin x, cos x) becomes (sin(x + d), cos(x + d)) for |d| <= small_turn_max. T: double, or a vector
+// of doubles (GCC/Clang vector extensions: sgp4.cpp's lanes turn W angles at once with the same operations).
+template <class T>
+inline __attribute__((always_inline)) void turn_by_small_angle(T& s, T& c, const T& d) {
   constexpr double i6 = 1.0 / 6.0, i20 = 1.0 / 20.0, i42 = 1.0 / 42.0;  // 3!, 5!/3!, 7!/5!
   constexpr double i12 = 1.0 / 12.0, i30 = 1.0 / 30.0, i56 = 1.0 / 56.0;  // 4!/2!, 6!/4!, 8!/6!
-  const double d2 = d * d;
-  const double sd = d * (1.0 - d2 * i6 * (1.0 - d2 * i20 * (1.0 - d2 * i42)));            // sin d
-  const double cm = -0.5 * d2 * (1.0 - d2 * i12 * (1.0 - d2 * i30 * (1.0 - d2 * i56)));   // cos d - 1
-  const double s1 = s + (s * cm + c * sd);
-  const double c1 = c + (c * cm - s * sd);
+  const T d2 = d * d;
+  const T sd = d * (1.0 - d2 * i6 * (1.0 - d2 * i20 * (1.0 - d2 * i42)));            // sin d
+  const T cm = -0.5 * d2 * (1.0 - d2 * i12 * (1.0 - d2 * i30 * (1.0 - d2 * i56)));   // cos d - 1
+  const T s1 = s + (s * cm + c * sd);
+  const T c1 = c + (c * cm - s * sd);
   s = s1;
   c = c1;
 }

@@ -801,28 +801,11 @@ KernelOut propagate(const Record& rec, double t) {
 const detail::SinCosTable lanes_table;
 
 template <int W>
-struct Lanes {
-  using V = typename detail::LanesOf<W>::type;  // lanes/vectors.hpp
-  using M = typename detail::LanesOf<W>::mask;  // a comparison's lanes: -1 true, 0 false
-  static SUNSIM_SGP4_INLINE bool all(const M& m) {  // (a reduction, not a branch a lane)
-    long long r = -1;
-    for (int l = 0; l < W; ++l) r &= m[l];
-    return r != 0;
-  }
-  static SUNSIM_SGP4_INLINE bool any(const M& m) {
-    long long r = 0;
-    for (int l = 0; l < W; ++l) r |= m[l];
-    return r != 0;
-  }
-  static SUNSIM_SGP4_INLINE void abs(const V& x, V& out) {  // std::fabs (the sign bit cleared)
-    M b;
-    std::memcpy(&b, &x, sizeof b);
-    b &= static_cast<long long>(0x7fffffffffffffffULL);
-    std::memcpy(&out, &b, sizeof out);
-  }
-  static SUNSIM_SGP4_INLINE void sqrt(const V& x, V& out) {
-    for (int l = 0; l < W; ++l) out[l] = std::sqrt(x[l]);
-  }
+struct Lanes : LaneOps<W> {  // lanes/vectors.hpp: all, any, abs, sqrt
+  using typename LaneOps<W>::V;
+  using typename LaneOps<W>::M;
+  using LaneOps<W>::all;
+  using LaneOps<W>::abs;
   // fmod_exact(x, two_pi); false where a lane is outside its fast path (a large quotient, inf, NaN).
   static SUNSIM_SGP4_INLINE bool fmod_2pi(const V& x, V& out) {
     V ax;

@@ -99,7 +99,7 @@ else()
   # rounded results; only errno, which nothing reads, is not set for a negative argument).
   # The files compiled with -ffp-contract=off besides igrf.cpp (why each: below).
   set(SUNSIM_NO_CONTRACT_SOURCES)
-  foreach(f plant_lanes dynamics integrator disturbances gyrostat_general sun sgp4 orbit)
+  foreach(f plant_lanes dynamics integrator disturbances gyrostat_general sun sgp4 orbit geodesy)
     list(APPEND SUNSIM_NO_CONTRACT_SOURCES ${PROJECT_SOURCE_DIR}/src/${f}.cpp)
   endforeach()
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -110,7 +110,8 @@ else()
     # (disturbances.cpp: the disturbance torques' scalar statement in the plant's right-hand side, which must
     # give their Eigen statement's bits; gyrostat_general.cpp: the general right-hand side's, likewise; sun.cpp
     # and sgp4.cpp: the sines by table and turn, src/small_rotation.hpp, the same bits wherever they are inlined;
-    # sgp4.cpp's and orbit.cpp's SIMD lanes, compiled for AVX2 + FMA and AVX-512F, the scalar code's roundings)
+    # the SIMD lanes of sgp4.cpp, orbit.cpp and geodesy.cpp, compiled for AVX2 (+ FMA) and AVX-512F, the scalar
+    # code's roundings)
     set_source_files_properties(${SUNSIM_NO_CONTRACT_SOURCES} PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
     # (sgp4.cpp: also -fno-math-errno, as igrf.cpp, for its lanes' square roots in one instruction)
     set_source_files_properties(${PROJECT_SOURCE_DIR}/src/sgp4.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")

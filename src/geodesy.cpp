@@ -32,6 +32,7 @@
 
 #include "adcs/error.hpp"
 #include "adcs/units.hpp"
+#include "lanes/vectors.hpp"
 #include "small_rotation.hpp"
 
 namespace adcs {
@@ -60,6 +61,65 @@ GeodeticPoint ecef_to_geodetic_point(const Vec3& r_e) {
   return g;
 }
 
+namespace {
+// ---- Newton's steps on beta in SIMD lanes ---------------------------------------------------------------------
+// The iteration below for W points at once, one per lane of a vector (AVX-512F: 8, AVX2: 4; no fused
+// multiply-add: this file's -ffp-contract=off), each lane the scalar statements' operations while its own
+// iteration goes on, so the same bits. Its domain is the common path: every step small enough to be turned (no
+// libm sine) and every lane converged within the iterations; if a lane leaves it, beta_lanes returns false
+// before writing anything and the points iterate one by one instead.
+#if defined(__GNUC__) && defined(__x86_64__)
+#define SUNSIM_GEODESY_LANES 1
+template <int W>
+inline __attribute__((always_inline)) bool beta_lanes(const double* p_in, const double* z_in, double* sb_io,
+                                                      double* cb_io, int max_iterations) {
+  using L = LaneOps<W>;
+  using V = typename L::V;
+  using Mk = typename L::M;
+  constexpr double a = wgs84::a;
+  constexpr double b = wgs84::b;
+  constexpr double c2 = a * a - b * b;
+  V p, z, s, c;
+  L::load(p_in, p);
+  L::load(z_in, z);
+  L::load(sb_io, s);
+  L::load(cb_io, c);
+  Mk going = (p == p) | (p != p);  // every lane
+  for (int k = 0; k < max_iterations; ++k) {
+    const V f = c2 * s * c - a * p * s + b * z * c;
+    const V df = c2 * (c * c - s * s) - a * p * c - b * z * s;
+    going = going & ~(df == 0.0);  // the centre of the Earth: no step
+    if (!L::any(going)) break;
+    const V step = f / df;
+    V a_step;
+    L::abs(step, a_step);
+    if (L::any(going & ~(a_step <= detail::small_turn_max))) return false;  // libm's sine and cosine
+    V s1 = s, c1 = c;
+    detail::turn_by_small_angle(s1, c1, V(-step));
+    s = going ? s1 : s;
+    c = going ? c1 : c;
+    going = going & ~(a_step < 1e-9);
+    if (k == max_iterations - 1 && L::any(going)) return false;  // not converged: the loop below says so
+  }
+  L::store(s, sb_io);
+  L::store(c, cb_io);
+  return true;
+}
+__attribute__((target("avx2"))) bool beta_lanes4(const double* p, const double* z, double* sb, double* cb, int k) {
+  return beta_lanes<4>(p, z, sb, cb, k);
+}
+__attribute__((target("avx512f"))) bool beta_lanes8(const double* p, const double* z, double* sb, double* cb, int k) {
+  return beta_lanes<8>(p, z, sb, cb, k);
+}
+// Read once at start-up (a call before this initialiser runs iterates in scalars: the same bits).
+const int beta_width = (__builtin_cpu_init(), __builtin_cpu_supports("avx512f") ? 8
+                                              : __builtin_cpu_supports("avx2") ? 4
+                                                                               : 0);
+#else
+#define SUNSIM_GEODESY_LANES 0
+#endif
+}  // namespace
+
 void ecef_to_geodetic_points(const Vec3* r_e, std::size_t n, GeodeticPoint* out, bool latitude) {
   // The method above for the n points side by side (the Newton iteration one step at a time for the points still
   // iterating), the same operations for each: the answer of one does not depend on the others.
@@ -87,6 +147,21 @@ void ecef_to_geodetic_points(const Vec3* r_e, std::size_t n, GeodeticPoint* out,
   // Newton on beta, its sine and cosine turned by each step (small_rotation.hpp); a step above 1/64 rad (only far
   // inside the Earth) takes libm's of the new angle.
   constexpr int max_iterations = 30;
+#if SUNSIM_GEODESY_LANES
+  // whole groups in lanes where the CPU has them (each group's points done there, or left to the loop below)
+  if (beta_width > 0) {
+    double pz[2][most];
+    for (std::size_t i = 0; i < n; ++i) {
+      pz[0][i] = out[i].p;
+      pz[1][i] = r_e[i].z();
+    }
+    const std::size_t w = static_cast<std::size_t>(beta_width);
+    for (std::size_t g = 0; g + w <= n; g += w)
+      if (w == 8 ? beta_lanes8(pz[0] + g, pz[1] + g, sb + g, cb + g, max_iterations)
+                 : beta_lanes4(pz[0] + g, pz[1] + g, sb + g, cb + g, max_iterations))
+        for (std::size_t l = 0; l < w; ++l) going[g + l] = false;
+  }
+#endif
   for (int k = 0; k < max_iterations; ++k) {
     bool any = false;
     for (std::size_t i = 0; i < n; ++i) {

@@ -63,11 +63,11 @@ GeodeticPoint ecef_to_geodetic_point(const Vec3& r_e) {
 
 namespace {
 // ---- Newton's steps on beta in SIMD lanes ---------------------------------------------------------------------
-// The iteration below for W points at once, one per lane of a vector (AVX-512F: 8, AVX2: 4; no fused
-// multiply-add: this file's -ffp-contract=off), each lane the scalar statements' operations while its own
-// iteration goes on, so the same bits. Its domain is the common path: every step small enough to be turned (no
-// libm sine) and every lane converged within the iterations; if a lane leaves it, beta_lanes returns false
-// before writing anything and the points iterate one by one instead.
+// The iteration below for W points at once, one per lane of a vector (AVX-512F: 8; AVX2: 4, where the CPU also
+// has FMA, as lanes/vectors.hpp chooses; no fused multiply-add: this file's -ffp-contract=off), each lane the
+// scalar statements' operations while its own iteration goes on, so the same bits. Its domain is the common
+// path: every step small enough to be turned (no libm sine) and every lane converged within the iterations; if
+// a lane leaves it, beta_lanes returns false before writing anything and the points iterate one by one instead.
 #if defined(__GNUC__) && defined(__x86_64__)
 #define SUNSIM_GEODESY_LANES 1
 template <int W>
@@ -84,7 +84,7 @@ inline __attribute__((always_inline)) bool beta_lanes(const double* p_in, const 
   L::load(z_in, z);
   L::load(sb_io, s);
   L::load(cb_io, c);
-  Mk going = (p == p) | (p != p);  // every lane
+  Mk going = ~Mk{};  // every lane
   for (int k = 0; k < max_iterations; ++k) {
     const V f = c2 * s * c - a * p * s + b * z * c;
     const V df = c2 * (c * c - s * s) - a * p * c - b * z * s;
@@ -112,9 +112,7 @@ __attribute__((target("avx512f"))) bool beta_lanes8(const double* p, const doubl
   return beta_lanes<8>(p, z, sb, cb, k);
 }
 // Read once at start-up (a call before this initialiser runs iterates in scalars: the same bits).
-const int beta_width = (__builtin_cpu_init(), __builtin_cpu_supports("avx512f") ? 8
-                                              : __builtin_cpu_supports("avx2") ? 4
-                                                                               : 0);
+const int beta_width = cpu_lanes();  // lanes/vectors.hpp
 #else
 #define SUNSIM_GEODESY_LANES 0
 #endif

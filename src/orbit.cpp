@@ -21,11 +21,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
 #include <limits>
 #include <string>
-#include <utility>
 
 #include "adcs/attitude.hpp"
 #include "adcs/error.hpp"
@@ -71,24 +69,28 @@ double solve_kepler(double M, double e) {
 
 namespace {
 // ---- Newton's steps in SIMD lanes ---------------------------------------------------------------------------
-// The iteration below for W anomalies at once, one per lane of a vector (AVX-512F: 8, AVX2: 4; no fused
-// multiply-add: this file's -ffp-contract=off), each lane the scalar statements' operations while its own
-// iteration goes on, so the same bits. Its domain is the common path: every step stays in the bracket and is
-// turned (no bisection, no libm sine); if a lane leaves it, kepler_lanes returns false before writing anything
-// and the anomalies iterate one by one instead.
+// The iteration below for W anomalies at once, one per lane of a vector (AVX-512F: 8; AVX2: 4, where the CPU
+// also has FMA, as lanes/vectors.hpp chooses; no fused multiply-add: this file's -ffp-contract=off), each lane
+// the scalar statements' operations while its own iteration goes on, so the same bits. Its domain is the common
+// path: every step stays in the bracket and is turned (no bisection, no libm sine); if a lane leaves it,
+// kepler_lanes returns false before writing anything and the anomalies iterate one by one instead.
 #if defined(__GNUC__) && defined(__x86_64__)
 #define SUNSIM_KEPLER_LANES 1
 template <int W>
-inline __attribute__((always_inline)) bool kepler_lanes(const double* M_in, double e, double* lo_io, double* hi_io,
-                                                        double* E_io, double* s_io, double* c_io, int max_iterations) {
+inline __attribute__((always_inline)) bool kepler_lanes(const double* M_in, double e, const double* lo_in,
+                                                        const double* hi_in, double* E_io, double* s_io, double* c_io,
+                                                        int max_iterations) {
   using L = LaneOps<W>;
   using V = typename L::V;
   using Mk = typename L::M;
-  V M, lo, hi, E, s, c;  // W consecutive doubles each (unaligned loads)
-  for (const auto& [in, v] : {std::pair<const double*, V*>{M_in, &M}, {lo_io, &lo}, {hi_io, &hi}, {E_io, &E},
-                              {s_io, &s}, {c_io, &c}})
-    L::load(in, *v);
-  Mk going = M == M;  // every lane (M is finite)
+  V M, lo, hi, E, s, c;  // W consecutive doubles each (unaligned loads); the bracket is the lanes' own
+  L::load(M_in, M);
+  L::load(lo_in, lo);
+  L::load(hi_in, hi);
+  L::load(E_io, E);
+  L::load(s_io, s);
+  L::load(c_io, c);
+  Mk going = ~Mk{};  // every lane
   for (int k = 0; k < max_iterations; ++k) {
     const V f = E - e * s - M;
     going = going & ~(f == 0.0);  // converged: no step
@@ -114,18 +116,16 @@ inline __attribute__((always_inline)) bool kepler_lanes(const double* M_in, doub
   L::store(c, c_io);
   return true;
 }
-__attribute__((target("avx2"))) bool kepler_lanes4(const double* M, double e, double* lo, double* hi, double* E,
-                                                   double* s, double* c, int max_iterations) {
+__attribute__((target("avx2"))) bool kepler_lanes4(const double* M, double e, const double* lo, const double* hi,
+                                                   double* E, double* s, double* c, int max_iterations) {
   return kepler_lanes<4>(M, e, lo, hi, E, s, c, max_iterations);
 }
-__attribute__((target("avx512f"))) bool kepler_lanes8(const double* M, double e, double* lo, double* hi, double* E,
-                                                      double* s, double* c, int max_iterations) {
+__attribute__((target("avx512f"))) bool kepler_lanes8(const double* M, double e, const double* lo, const double* hi,
+                                                      double* E, double* s, double* c, int max_iterations) {
   return kepler_lanes<8>(M, e, lo, hi, E, s, c, max_iterations);
 }
 // Read once at start-up (a call before this initialiser runs iterates in scalars: the same bits).
-const int kepler_width = (__builtin_cpu_init(), __builtin_cpu_supports("avx512f") ? 8
-                                                : __builtin_cpu_supports("avx2") ? 4
-                                                                                 : 0);
+const int kepler_width = cpu_lanes();  // lanes/vectors.hpp
 #else
 #define SUNSIM_KEPLER_LANES 0
 #endif
@@ -179,11 +179,13 @@ void solve_kepler_many(const double* M_in, std::size_t n, double e, double* E_ou
   constexpr int max_iterations = 100;
 #if SUNSIM_KEPLER_LANES
   // whole groups in lanes where the CPU has them (each group's anomalies done there, or left to the loop below)
-  if (turn && kepler_width > 0)
-    for (std::size_t g = 0; g + static_cast<std::size_t>(kepler_width) <= n; g += static_cast<std::size_t>(kepler_width))
-      if (kepler_width == 8 ? kepler_lanes8(M + g, e, lo + g, hi + g, E + g, s + g, c + g, max_iterations)
-                            : kepler_lanes4(M + g, e, lo + g, hi + g, E + g, s + g, c + g, max_iterations))
-        for (int l = 0; l < kepler_width; ++l) going[g + static_cast<std::size_t>(l)] = false;
+  if (turn && kepler_width > 0) {
+    const std::size_t w = static_cast<std::size_t>(kepler_width);
+    for (std::size_t g = 0; g + w <= n; g += w)
+      if (w == 8 ? kepler_lanes8(M + g, e, lo + g, hi + g, E + g, s + g, c + g, max_iterations)
+                 : kepler_lanes4(M + g, e, lo + g, hi + g, E + g, s + g, c + g, max_iterations))
+        for (std::size_t l = 0; l < w; ++l) going[g + l] = false;
+  }
 #endif
   for (int k = 0; k < max_iterations; ++k) {
     bool any = false;

@@ -857,14 +857,15 @@ SUNSIM_SGP4_INLINE bool lanes_propagate(const Record& rec, const double* t_in, K
   if (rec.deep || !(rec.no > 0.0)) return false;  // deep space; error 2 (m.nm <= 0)
   const double xke = rec.xke;
   V t;
-  std::memcpy(&t, t_in, sizeof t);
+  L::load(t_in, t);
+  const V zero = {};  // +0 in every lane: zero + c is the constant c in every lane
 
   // secular_and_long_period
   const V xmdf = rec.mo + rec.mdot * t;
   const V argpdf = rec.argpo + rec.argpdot * t;
   const V nodedf = rec.nodeo + rec.nodedot * t;
   const V t2 = t * t;
-  V em = t * 0.0 + rec.ecco, argpm = argpdf, mm = xmdf, nodem = nodedf + rec.nodecf * t2;
+  V em = zero + rec.ecco, argpm = argpdf, mm = xmdf, nodem = nodedf + rec.nodecf * t2;
   V tempa = 1.0 - rec.cc1 * t;
   V tempe = rec.bstar * rec.cc4 * t;
   V templ = rec.t2cof * t2;
@@ -892,7 +893,7 @@ SUNSIM_SGP4_INLINE bool lanes_propagate(const Record& rec, const double* t_in, K
   const V nm = xke / (am * sqrt_am);
   em = em - tempe;
   if (L::any((em >= 1.0) | (em < -0.001) | (am < 0.95))) return false;  // error 1
-  em = em < 1.0e-6 ? t * 0.0 + 1.0e-6 : em;
+  em = em < 1.0e-6 ? zero + 1.0e-6 : em;
   mm = mm + rec.no * templ;
   V xlm = mm + argpm + nodem;
   if (!L::fmod_2pi(nodem, nodem) || !L::fmod_2pi(argpm, argpm) || !L::fmod_2pi(xlm, xlm)) return false;
@@ -909,7 +910,7 @@ SUNSIM_SGP4_INLINE bool lanes_propagate(const Record& rec, const double* t_in, K
   if (!L::fmod_2pi(xl - nodep, u)) return false;
 
   // Kepler's equation: each lane's Newton steps while its own |tem5| >= 1e-12, at most 10
-  V eo1 = u, tem5 = t * 0.0 + 9999.9, sineo1 = t * 0.0, coseo1 = t * 0.0, sin_eo1, cos_eo1;
+  V eo1 = u, tem5 = zero + 9999.9, sineo1 = zero, coseo1 = zero, sin_eo1, cos_eo1;
   if (!L::sincos(u, sin_eo1, cos_eo1)) return false;
   for (int ktr = 1; ktr <= 10; ++ktr) {
     V at5;
@@ -920,7 +921,7 @@ SUNSIM_SGP4_INLINE bool lanes_propagate(const Record& rec, const double* t_in, K
     d = (u - aynl * cos_eo1 + axnl * sin_eo1 - eo1) / d;
     V ad;
     L::abs(d, ad);
-    d = ad >= 0.95 ? (d > 0.0 ? t * 0.0 + 0.95 : t * 0.0 - 0.95) : d;
+    d = ad >= 0.95 ? (d > 0.0 ? zero + 0.95 : zero - 0.95) : d;
     L::abs(d, ad);
     if (L::any(going & ~(ad <= small))) return false;  // libm's sine and cosine of the new eo1
     V s1 = sin_eo1, c1 = cos_eo1;
@@ -957,7 +958,7 @@ SUNSIM_SGP4_INLINE bool lanes_propagate(const Record& rec, const double* t_in, K
   L::sqrt(sinu * sinu + cosu * cosu, ru);
   V sinsu = sinu / ru, cossu = cosu / ru;
   detail::turn_by_small_angle(sinsu, cossu, dsu);
-  V sini = t * 0.0 + sinip, cosi = t * 0.0 + cosip;
+  V sini = zero + sinip, cosi = zero + cosip;
   detail::turn_by_small_angle(sini, cosi, dinc);
   V snod, cnod;
   if (!L::sincos(xnode, snod, cnod)) return false;
@@ -981,9 +982,9 @@ __attribute__((target("avx512f"))) bool lanes_propagate8(const Record& rec, cons
   return lanes_propagate<8>(rec, t, out);
 }
 // Read once at start-up (a call before these initialisers run takes the scalar kernel: the same bits).
-const bool sgp4_lanes4_ok = (__builtin_cpu_init(), __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
-const bool sgp4_lanes8_ok = (__builtin_cpu_init(), __builtin_cpu_supports("avx512f") != 0);
-const int sgp4_lanes = sgp4_lanes8_ok ? 8 : sgp4_lanes4_ok ? 4 : 0;
+const bool sgp4_lanes4_ok = cpu_runs_lanes(4);  // lanes/vectors.hpp
+const bool sgp4_lanes8_ok = cpu_runs_lanes(8);
+const int sgp4_lanes = cpu_lanes();
 #else
 #define SUNSIM_SGP4_LANES 0
 #endif
@@ -1189,19 +1190,21 @@ std::size_t Sgp4::at_many_minutes(const double* tsince_min, std::size_t n, Sgp4S
   KernelOut k[propagate_batch];
   for (std::size_t i0 = 0; i0 < n; i0 += propagate_batch) {
     const std::size_t m = std::min(propagate_batch, n - i0);
-    bool done = false;
 #if SUNSIM_SGP4_LANES
-    if (m == propagate_batch && lanes == 8)
-      done = lanes_propagate8(*rec_, tsince_min + i0, k) && lanes_propagate8(*rec_, tsince_min + i0 + 8, k + 8);
-    else if (m == propagate_batch && lanes == 4)
-      done = lanes_propagate4(*rec_, tsince_min + i0, k) && lanes_propagate4(*rec_, tsince_min + i0 + 4, k + 4) &&
-             lanes_propagate4(*rec_, tsince_min + i0 + 8, k + 8) &&
-             lanes_propagate4(*rec_, tsince_min + i0 + 12, k + 12);
+    if (m == propagate_batch && lanes != 0) {  // the group's lanes of `lanes` instants, each alone where it fails
+      bool all_in_lanes = true;
+      for (std::size_t j = 0; j < m; j += static_cast<std::size_t>(lanes)) {
+        const bool in = lanes == 8 ? lanes_propagate8(*rec_, tsince_min + i0 + j, k + j)
+                                   : lanes_propagate4(*rec_, tsince_min + i0 + j, k + j);
+        if (!in) propagate_many(*rec_, tsince_min + i0 + j, static_cast<std::size_t>(lanes), k + j);
+        all_in_lanes = all_in_lanes && in;
+      }
+      in_lanes += all_in_lanes;
+    } else
 #endif
-    if (done)
-      ++in_lanes;
-    else
+    {
       propagate_many(*rec_, tsince_min + i0, m, k);
+    }
     for (std::size_t i = 0; i < m; ++i) {
       Sgp4State& s = out[i0 + i];
       s.error = k[i].error;

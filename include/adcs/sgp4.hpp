@@ -60,13 +60,13 @@ class Sgp4 {
   Sgp4State at(double tsince_s) const { return at_minutes(tsince_s / 60.0); }
   /// at_minutes(tsince_min[i]) into out[i], i < n, the same bits: the instants side by side (the environment's
   /// blocks). Near Earth, whole groups of 16 instants are propagated in SIMD lanes where the CPU has AVX-512F (8
-  /// lanes) or AVX2 with FMA (4), each lane with the scalar statements' operations; a group that leaves the
-  /// lanes' common path (a large Newton step or correction, an error code but 6) is propagated instant by
-  /// instant instead.
+  /// lanes) or AVX2 with FMA (4), each lane with the scalar statements' operations; the lanes' instants (8 or 4)
+  /// that leave the lanes' common path (a large Newton step or correction, an error code but 6) are propagated
+  /// instant by instant instead.
   void at_many_minutes(const double* tsince_min, std::size_t n, Sgp4State* out) const;
   /// The same with the lanes forced (tests and benchmarks): 0 none (the instants side by side in scalars), 4
-  /// (AVX2 + FMA) or 8 (AVX-512F); -1 the default's choice. Returns how many groups of 16 went through the
-  /// lanes. Throws ConfigError for another value or lanes this CPU lacks.
+  /// (AVX2 + FMA) or 8 (AVX-512F); -1 the default's choice. Returns how many groups of 16 went wholly through
+  /// the lanes. Throws ConfigError for another value or lanes this CPU lacks.
   std::size_t at_many_minutes(const double* tsince_min, std::size_t n, Sgp4State* out, int lanes) const;
   /// The lanes at_many_minutes uses on this CPU: 8, 4 or 0.
   static int lanes_chosen();

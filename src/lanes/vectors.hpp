@@ -1,9 +1,10 @@
 // lanes/vectors.hpp — the vector types of the environment's SIMD lanes (GCC/Clang vector extensions): W doubles
 // in one register (type) and the W 64-bit lanes a comparison of two of them gives (mask: -1 true, 0 false).
 // From one source they compile to SSE2, AVX2 or AVX-512 instructions, whichever target the function that uses
-// them has (igrf.cpp's batched and single-point kernels, sgp4.cpp's near-Earth kernel, orbit.cpp's Newton steps of
-// Kepler's equation). Besides the types, only always-inlined operations of internal linkage (LaneOps), so that
-// nothing here is compiled for another target than its caller's.
+// them has (igrf.cpp's batched and single-point kernels, sgp4.cpp's near-Earth kernel, the Newton steps of
+// orbit.cpp's Kepler equation and geodesy.cpp's geodetic point). Besides the types, only always-inlined operations
+// of internal linkage (LaneOps) and the CPU check that chooses the lanes, so that nothing here is compiled for
+// another target than its caller's.
 #pragma once
 
 #if defined(__GNUC__)
@@ -60,6 +61,19 @@ struct LaneOps {
     for (int l = 0; l < W; ++l) out[l] = __builtin_sqrt(x[l]);                // -fno-math-errno)
   }
 };
+
+#if defined(__x86_64__)
+/// Whether this CPU runs the environment's W-lane kernels: 8 with AVX-512F, 4 with AVX2 and FMA (0: the scalar
+/// code, always). Each file that has such kernels reads it once at start-up.
+inline bool cpu_runs_lanes(int w) {
+  __builtin_cpu_init();
+  if (w == 8) return __builtin_cpu_supports("avx512f") != 0;
+  if (w == 4) return __builtin_cpu_supports("avx2") != 0 && __builtin_cpu_supports("fma") != 0;
+  return w == 0;
+}
+/// The widest of them: 8, 4 or 0.
+inline int cpu_lanes() { return cpu_runs_lanes(8) ? 8 : cpu_runs_lanes(4) ? 4 : 0; }
+#endif
 }  // namespace
 }  // namespace adcs
 #endif

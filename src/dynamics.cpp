@@ -60,9 +60,23 @@ Rates body_rates(const BodyParams& p, const HeldInputs& u, double t, const doubl
 namespace {
 // c = the normalised conjugate of x's quaternion and b_b = D_b_i b_i(t), as body_rates forms them.
 inline void frame(const HeldInputs& u, double t, const double* x, double c[4], double b_b[3]) {
-  const double qw = x[0], qx = x[1], qy = x[2], qz = x[3];
-  const double qn = std::sqrt((qx * qx + qz * qz) + (qy * qy + qw * qw));
-  const double cw = qw / qn, cx = -(qx / qn), cy = -(qy / qn), cz = -(qz / qn);  // the normalised conjugate
+  double cw, cx, cy, cz;  // the normalised conjugate: from the memo where x's quaternion has its bits
+  if (u.frame_memo_valid && std::memcmp(x, u.frame_memo_q, sizeof u.frame_memo_q) == 0) {
+    cw = u.frame_memo_c[0];
+    cx = u.frame_memo_c[1];
+    cy = u.frame_memo_c[2];
+    cz = u.frame_memo_c[3];
+  } else {
+    const double qw = x[0], qx = x[1], qy = x[2], qz = x[3];
+    const double qn = std::sqrt((qx * qx + qz * qz) + (qy * qy + qw * qw));
+    cw = qw / qn, cx = -(qx / qn), cy = -(qy / qn), cz = -(qz / qn);
+    std::memcpy(u.frame_memo_q, x, sizeof u.frame_memo_q);
+    u.frame_memo_c[0] = cw;
+    u.frame_memo_c[1] = cx;
+    u.frame_memo_c[2] = cy;
+    u.frame_memo_c[3] = cz;
+    u.frame_memo_valid = true;
+  }
   const double dt = t - u.t0;
   const double vx = u.b_i[0] + dt * u.b_i_rate[0], vy = u.b_i[1] + dt * u.b_i_rate[1],
                vz = u.b_i[2] + dt * u.b_i_rate[2];  // b_i(t)

@@ -261,6 +261,60 @@ TEST_CASE("the scalar right-hand side gives the bits of its Eigen statement", "[
   CHECK(differing == 0);
 }
 
+TEST_CASE("the right-hand side's memo of the normalised quaternion gives the bits of the computation", "[dynamics]") {
+  // One HeldInputs through a sequence of states, as RK4's stages and periods take them: the same quaternion bits
+  // again (a hit, with other rates, wheel speeds and instants), a quaternion one ulp away in one component, or
+  // a zero of either sign (misses). Each frame (disturbance_frame: the normalised conjugate c and b_b, which the
+  // right-hand side uses) must have the bits of Eigen's q.normalized().conjugate() and its rotation of b_i(t),
+  // and each right-hand side the bits of the Eigen statement, which keeps no memo. The rates and wheel speeds
+  // are zero half the time, so that the field's torque alone sets the body's acceleration and every bit of b_b
+  // shows in it. A memo that ignored its key, or compared fewer than all four components, fails here.
+  std::mt19937_64 rng(44);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const Mat3 J = random_inertia(rng, n01);
+  const BodyParams p(J, 0.02);
+  HeldInputs u;
+  double x[10];
+  random_inputs(rng, n01, 0, nullptr, J, u, x);
+  u.tau_rw_b.setZero();
+  long differing = 0, calls = 0;
+  const auto check = [&](const double* y, double t) {
+    double c[4], b_b[3], fast[10], ref[10];
+    disturbance_frame(u, t, y, c, b_b);
+    const Quat qc = Quat(y[0], y[1], y[2], y[3]).normalized().conjugate();
+    const Vec3 b_ref = qc * u.b_i_at(t);
+    const double c_ref[4] = {qc.w(), qc.x(), qc.y(), qc.z()};
+    gyrostat_rhs(p, u, t, y, fast);
+    gyrostat_rhs_eigen(p, u, t, y, ref);
+    ++calls;
+    if (std::memcmp(c, c_ref, sizeof c) != 0 || std::memcmp(b_b, b_ref.data(), sizeof b_b) != 0 ||
+        std::memcmp(fast, ref, sizeof fast) != 0)
+      ++differing;
+  };
+  for (int i = 0; i < 2000; ++i) {
+    const double t = u.t0 + 0.1 * std::fabs(n01(rng));
+    double y[10];
+    std::memcpy(y, x, sizeof y);
+    if (i % 2) for (int k = 4; k < 10; ++k) y[k] = 0.0;
+    check(y, t);
+    for (int k = 4; k < 10; ++k) y[k] = i % 2 ? 0.0 : n01(rng);  // the same quaternion: the memo's hit
+    check(y, t + 0.05);
+    const int j = (i / 2) % 4;
+    y[j] = std::nextafter(y[j], (i / 8) % 2 ? 2.0 : -2.0);  // one ulp in one component: a miss
+    check(y, t);
+    if (i % 50 == 0) {  // a zero of either sign: the conjugate's zero has the other sign
+      y[j] = 0.0;
+      check(y, t);
+      y[j] = -0.0;
+      check(y, t);
+    }
+    for (int k = 0; k < 4; ++k) x[k] = n01(rng);  // the next state's quaternion
+  }
+  INFO(differing << " of " << calls << " frames or right-hand sides differ in at least one bit");
+  CHECK(differing == 0);
+  CHECK(calls > 6000);
+}
+
 TEST_CASE("the scalar right-hand side with disturbance torques gives the bits of its Eigen statement", "[dynamics]") {
   const DisturbanceParams dist = every_disturbance(true);
   const DisturbanceTerms terms(dist);

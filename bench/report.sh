@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # report.sh — runs the benchmarks of the performance issue and prints the README's performance table (markdown),
 # each figure with the command that measured it; with --readme it also replaces the README's block between
-# <!-- bench:begin --> and <!-- bench:end --> (the text after the table, "bench/notes.md", is kept as written).
+# <!-- bench:begin --> and <!-- bench:end --> (the text after the tables, bench/summary.md, is kept as written;
+# every round's measurements and the variants tried are in bench/notes.md, which the README points to).
 #
 # Usage:  bench/report.sh [--readme] [REPEATS=5]          (~5 min on 2 cores; builds nothing: scripts/build.sh first)
 # Figures: build/bench_run (the run, start-up, campaign-style cases), build/bench_igrf (single point, batched),
@@ -80,7 +81,7 @@ total_row() { awk -F'|' '/everything/ { gsub(/ /, "", $3); print $3 }' "$1"; }
   echo "(\`bench/profile.sh configs/case4000.json 7200 \"environment_interval_s=5 output_interval_s=7200\"\`):"
   echo
   sed -n '/^| stage/,/^$/p' "$tmp/prof_case.txt"
-  cat "$root/bench/notes.md"
+  cat "$root/bench/summary.md"
   echo "<!-- bench:end -->"
 } >"$tmp/block.md"
 cat "$tmp/block.md"

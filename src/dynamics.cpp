@@ -60,22 +60,29 @@ Rates body_rates(const BodyParams& p, const HeldInputs& u, double t, const doubl
 namespace {
 // c = the normalised conjugate of x's quaternion and b_b = D_b_i b_i(t), as body_rates forms them.
 inline void frame(const HeldInputs& u, double t, const double* x, double c[4], double b_b[3]) {
-  double cw, cx, cy, cz;  // the normalised conjugate: from the memo where x's quaternion has its bits
-  if (u.frame_memo_valid && std::memcmp(x, u.frame_memo_q, sizeof u.frame_memo_q) == 0) {
-    cw = u.frame_memo_c[0];
-    cx = u.frame_memo_c[1];
-    cy = u.frame_memo_c[2];
-    cz = u.frame_memo_c[3];
+  // The normalised conjugate, from a one-entry memo per thread keyed on the quaternion's bits: a held attitude
+  // gives RK4's stages the same bits, stage after stage and period after period (their increments round away),
+  // and then the square root and the four divisions, on every stage's chain, would give the memo's bits again.
+  // A pure function's memo: a hit returns exactly what the computation would. (`memo_valid`: no bit pattern may
+  // serve as "nothing yet", since any can be an input.)
+  thread_local bool memo_valid = false;
+  thread_local double memo_q[4], memo_c[4];
+  double cw, cx, cy, cz;
+  if (memo_valid && std::memcmp(x, memo_q, sizeof memo_q) == 0) {
+    cw = memo_c[0];
+    cx = memo_c[1];
+    cy = memo_c[2];
+    cz = memo_c[3];
   } else {
     const double qw = x[0], qx = x[1], qy = x[2], qz = x[3];
     const double qn = std::sqrt((qx * qx + qz * qz) + (qy * qy + qw * qw));
     cw = qw / qn, cx = -(qx / qn), cy = -(qy / qn), cz = -(qz / qn);
-    std::memcpy(u.frame_memo_q, x, sizeof u.frame_memo_q);
-    u.frame_memo_c[0] = cw;
-    u.frame_memo_c[1] = cx;
-    u.frame_memo_c[2] = cy;
-    u.frame_memo_c[3] = cz;
-    u.frame_memo_valid = true;
+    std::memcpy(memo_q, x, sizeof memo_q);
+    memo_c[0] = cw;
+    memo_c[1] = cx;
+    memo_c[2] = cy;
+    memo_c[3] = cz;
+    memo_valid = true;
   }
   const double dt = t - u.t0;
   const double vx = u.b_i[0] + dt * u.b_i_rate[0], vy = u.b_i[1] + dt * u.b_i_rate[1],

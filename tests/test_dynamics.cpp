@@ -20,7 +20,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <atomic>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "adcs/attitude.hpp"
 #include "adcs/dynamics.hpp"
@@ -262,9 +265,9 @@ TEST_CASE("the scalar right-hand side gives the bits of its Eigen statement", "[
 }
 
 TEST_CASE("the right-hand side's memo of the normalised quaternion gives the bits of the computation", "[dynamics]") {
-  // One HeldInputs through a sequence of states, as RK4's stages and periods take them: the same quaternion bits
-  // again (a hit, with other rates, wheel speeds and instants), a quaternion one ulp away in one component, or
-  // a zero of either sign (misses). Each frame (disturbance_frame: the normalised conjugate c and b_b, which the
+  // A sequence of states on one thread (the memo is one entry per thread), as RK4's stages and periods take
+  // them: the same quaternion bits again (a hit, with other rates, wheel speeds and instants), a quaternion one
+  // ulp away in one component, or a zero of either sign (misses). Each frame (disturbance_frame: the normalised conjugate c and b_b, which the
   // right-hand side uses) must have the bits of Eigen's q.normalized().conjugate() and its rotation of b_i(t),
   // and each right-hand side the bits of the Eigen statement, which keeps no memo. The rates and wheel speeds
   // are zero half the time, so that the field's torque alone sets the body's acceleration and every bit of b_b
@@ -313,6 +316,44 @@ TEST_CASE("the right-hand side's memo of the normalised quaternion gives the bit
   INFO(differing << " of " << calls << " frames or right-hand sides differ in at least one bit");
   CHECK(differing == 0);
   CHECK(calls > 6000);
+}
+
+TEST_CASE("the right-hand side's memo is each thread's own: threads sharing one HeldInputs get their bits", "[dynamics]") {
+  // Two threads take right-hand sides of their own states, each quaternion twice in a row (a hit on a
+  // per-thread memo), through one shared const HeldInputs and BodyParams, as a caller may; a memo kept in the
+  // shared inputs would hand one thread the other's quaternion, and its results would differ from Eigen's.
+  std::mt19937_64 rng(45);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const Mat3 J = random_inertia(rng, n01);
+  const BodyParams p(J, 0.02);
+  HeldInputs u;
+  double x0[10];
+  random_inputs(rng, n01, 0, nullptr, J, u, x0);
+  u.tau_rw_b.setZero();
+  const HeldInputs& shared = u;
+  long differing[2] = {0, 0};
+  std::atomic<int> ready{0};
+  const auto work = [&](int id) {
+    std::mt19937_64 r(100 + id);
+    std::normal_distribution<double> g(0.0, 1.0);
+    ++ready;
+    while (ready.load() < 2) {
+    }  // both at once
+    for (int i = 0; i < 200000; ++i) {
+      double y[10] = {g(r), g(r), g(r), g(r), 0, 0, 0, 0, 0, 0};
+      for (int pass = 0; pass < 2; ++pass) {
+        double fast[10], ref[10];
+        gyrostat_rhs(p, shared, shared.t0, y, fast);
+        gyrostat_rhs_eigen(p, shared, shared.t0, y, ref);
+        if (std::memcmp(fast, ref, sizeof fast) != 0) ++differing[id];
+      }
+    }
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  INFO(differing[0] << " and " << differing[1] << " of 400 000 right-hand sides each differ in at least one bit");
+  CHECK(differing[0] + differing[1] == 0);
 }
 
 TEST_CASE("the scalar right-hand side with disturbance torques gives the bits of its Eigen statement", "[dynamics]") {

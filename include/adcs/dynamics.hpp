@@ -63,13 +63,6 @@ struct HeldInputs {
   // Plant::inputs() carries it set: clear it (or divide again) before changing tau_rw_b.
   bool wheel_accel_valid = false;
   double wheel_accel[3] = {0, 0, 0};  // rad/s^2
-  // The last quaternion the right-hand side normalised (its bits) and the normalised conjugate it gave: a held
-  // attitude gives RK4's stages the same quaternion bits, stage after stage and period after period (their
-  // increments round away), and then the square root and the divisions, on every stage's chain, give those bits
-  // again. A pure function's memo: a hit returns exactly what the computation would.
-  mutable bool frame_memo_valid = false;
-  mutable double frame_memo_q[4] = {0, 0, 0, 0};
-  mutable double frame_memo_c[4] = {0, 0, 0, 0};
   Vec3 b_i_at(double t) const { return b_i + (t - t0) * b_i_rate; }
 };
 

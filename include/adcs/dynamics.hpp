@@ -76,7 +76,9 @@ bool held_disturbance_applies(const HeldInputs& u, double t, const double* x);
 void disturbance_sum_at(const HeldInputs& u, double t, const double* x, const double c[4], const double b_b[3],
                         double sum_b[3]);
 
-/// The right-hand side at time t. Assumes a finite state; q need not be exactly unit (it is normalised).
+/// The right-hand side at time t. Assumes a finite state; q need not be exactly unit (it is normalised). It keeps
+/// the last normalised quaternion in a one-entry memo per thread, keyed on its bits (a held attitude's RK4 stages
+/// repeat them): the same results, and callers on several threads may share their inputs.
 void gyrostat_rhs(const BodyParams& p, const HeldInputs& u, double t, const double* x, double* xdot);
 /// The same in Eigen's vector statements (the disturbance torques' path, and the reference that tests hold the
 /// scalar fast path of gyrostat_rhs to, bit for bit).

@@ -255,6 +255,20 @@ long rhs_differing(std::uint64_t seed, int bodies, const DisturbanceTerms* dist,
   }
   return differing;
 }
+/// The memo's tests' random body and held inputs from `seed`, the wheels' torques zero (the field's torque and
+/// the rates' terms alone set the body's acceleration), and the generator they go on drawing from.
+struct MemoInputs {
+  explicit MemoInputs(std::uint64_t seed) : rng(seed), J(random_inertia(rng, n01)), p(J, 0.02) {
+    random_inputs(rng, n01, 0, nullptr, J, u, x);
+    u.tau_rw_b.setZero();
+  }
+  std::mt19937_64 rng;
+  std::normal_distribution<double> n01{0.0, 1.0};
+  Mat3 J;
+  BodyParams p;
+  HeldInputs u;
+  double x[10];
+};
 }  // namespace
 
 TEST_CASE("the scalar right-hand side gives the bits of its Eigen statement", "[dynamics]") {
@@ -267,19 +281,17 @@ TEST_CASE("the scalar right-hand side gives the bits of its Eigen statement", "[
 TEST_CASE("the right-hand side's memo of the normalised quaternion gives the bits of the computation", "[dynamics]") {
   // A sequence of states on one thread (the memo is one entry per thread), as RK4's stages and periods take
   // them: the same quaternion bits again (a hit, with other rates, wheel speeds and instants), a quaternion one
-  // ulp away in one component, or a zero of either sign (misses). Each frame (disturbance_frame: the normalised conjugate c and b_b, which the
-  // right-hand side uses) must have the bits of Eigen's q.normalized().conjugate() and its rotation of b_i(t),
+  // ulp away in one component, or a zero of either sign (misses). Each frame (disturbance_frame: the
+  // normalised conjugate c and b_b, which the right-hand side uses) must have the bits of Eigen's q.normalized().conjugate() and its rotation of b_i(t),
   // and each right-hand side the bits of the Eigen statement, which keeps no memo. The rates and wheel speeds
   // are zero half the time, so that the field's torque alone sets the body's acceleration and every bit of b_b
   // shows in it. A memo that ignored its key, or compared fewer than all four components, fails here.
-  std::mt19937_64 rng(44);
-  std::normal_distribution<double> n01(0.0, 1.0);
-  const Mat3 J = random_inertia(rng, n01);
-  const BodyParams p(J, 0.02);
-  HeldInputs u;
-  double x[10];
-  random_inputs(rng, n01, 0, nullptr, J, u, x);
-  u.tau_rw_b.setZero();
+  MemoInputs in(44);
+  std::mt19937_64& rng = in.rng;
+  std::normal_distribution<double>& n01 = in.n01;
+  const BodyParams& p = in.p;
+  const HeldInputs& u = in.u;
+  double* x = in.x;
   long differing = 0, calls = 0;
   const auto check = [&](const double* y, double t) {
     double c[4], b_b[3], fast[10], ref[10];
@@ -322,15 +334,9 @@ TEST_CASE("the right-hand side's memo is each thread's own: threads sharing one 
   // Two threads take right-hand sides of their own states, each quaternion twice in a row (a hit on a
   // per-thread memo), through one shared const HeldInputs and BodyParams, as a caller may; a memo kept in the
   // shared inputs would hand one thread the other's quaternion, and its results would differ from Eigen's.
-  std::mt19937_64 rng(45);
-  std::normal_distribution<double> n01(0.0, 1.0);
-  const Mat3 J = random_inertia(rng, n01);
-  const BodyParams p(J, 0.02);
-  HeldInputs u;
-  double x0[10];
-  random_inputs(rng, n01, 0, nullptr, J, u, x0);
-  u.tau_rw_b.setZero();
-  const HeldInputs& shared = u;
+  const MemoInputs in(45);
+  const BodyParams& p = in.p;
+  const HeldInputs& shared = in.u;
   long differing[2] = {0, 0};
   std::atomic<int> ready{0};
   const auto work = [&](int id) {

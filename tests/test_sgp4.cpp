@@ -284,9 +284,10 @@ TEST_CASE("at_many_minutes in SIMD lanes gives the bits of at_minutes", "[sgp4]"
   if (Sgp4::lanes_chosen() >= 4) lanes_here.push_back(4);
   if (Sgp4::lanes_chosen() == 8) lanes_here.push_back(8);
   if (lanes_here.size() == 1) WARN("this CPU has no AVX2 + FMA: the SGP4 lanes are not tested here");
+  const std::vector<VerCase> cases = read_cases();
   for (const int lanes : lanes_here) {
     long differ = 0, n = 0, groups = 0, in_lanes = 0, near_earth_groups = 0;
-    for (const VerCase& c : read_cases()) {
+    for (const VerCase& c : cases) {
       const Sgp4 sat(parse_tle(c.l1, c.l2));
       const double span = (c.stop - c.start) * 1.2;
       for (int w = 0; w < 400; ++w) {
@@ -313,7 +314,7 @@ TEST_CASE("at_many_minutes in SIMD lanes gives the bits of at_minutes", "[sgp4]"
   }
   const double t[16] = {};
   Sgp4State out[16];
-  const Sgp4 sat(parse_tle(read_cases()[0].l1, read_cases()[0].l2));
+  const Sgp4 sat(parse_tle(cases[0].l1, cases[0].l2));
   CHECK_THROWS_WITH(sat.at_many_minutes(t, 16, out, 3),
                     Catch::Matchers::Contains("lanes 3 is not allowed; allowed: -1 (automatic), 0, 4, 8"));
 }
